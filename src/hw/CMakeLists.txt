@@ -1,0 +1,2 @@
+# hw: the hardware interfaces (header-only, include/teleop/hw) and their implementations.
+add_subdirectory(sim)

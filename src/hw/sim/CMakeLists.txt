@@ -1,0 +1,2 @@
+# hw/sim: the simulated cable plant, motors and F/T sensor.
+teleop_library(teleop_hw_sim SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp PUBLIC teleop_core)

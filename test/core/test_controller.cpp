@@ -1,0 +1,165 @@
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include <teleop/core/controller.hpp>
+#include <teleop/model/urdf_loader.hpp>
+
+namespace teleop::core {
+namespace {
+
+constexpr double kPoseTol = 1e-9;  // [m] and [rad]: the IK's round-trip accuracy
+constexpr double kDt = 0.001;      // [s] 1 kHz
+
+KinematicModel asymmetric() {
+  return model::load_urdf(std::string(TELEOP_SOURCE_DIR) + "/urdf/dental_asymmetric.urdf");
+}
+
+// A home pose away from the wrist singularity and inside every limit: the middle of each range,
+// with joint 5 a third of the way to its upper limit.
+JointVector home_joints(const KinematicModel& m) {
+  JointVector q;
+  for (int j = 0; j < kJointCount; ++j) {
+    q[j] = 0.5 * (m.limits[j].lower_rad + m.limits[j].upper_rad);
+  }
+  q[4] += (m.limits[4].upper_rad - q[4]) / 3.0;
+  return q;
+}
+
+ControllerParams sine_params(const KinematicModel& m) {
+  ControllerParams p;
+  p.home_q_rad = home_joints(m);
+  p.reference.waveform = Waveform::kSine;
+  p.reference.amplitude_m = 0.005;
+  p.reference.angular_frequency_rad_s = 0.5;
+  p.reference.base_axis = Eigen::Vector3d::UnitX();
+  p.transmission.ratio.setConstant(2.0);
+  p.transmission.offset_rad.setConstant(0.25);
+  return p;
+}
+
+double rotation_error(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  return Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle();
+}
+
+TEST(Controller, HoldsTheResetPositionWhenNotEngaged) {
+  const auto m = asymmetric();
+  Controller c(m, sine_params(m));
+  JointVector gamma = JointVector::Constant(0.7);
+  c.reset(gamma);
+  ControllerInput in;
+  in.motor_position_rad = gamma;
+  in.engaged = false;
+  ControllerOutput out;
+  for (int k = 0; k < 100; ++k) {
+    in.time_s = k * kDt;
+    EXPECT_EQ(c.update(in, out), ControllerStatus::kHolding);
+    EXPECT_EQ(out.motor_goal_rad, gamma);
+  }
+}
+
+TEST(Controller, TracksTheSineInCartesianSpace) {
+  const auto m = asymmetric();
+  const auto p = sine_params(m);
+  Controller c(m, p);
+  const Kinematics fk(m);
+  const Transmission tr(p.transmission);
+  c.reset(tr.motor_from_joint(p.home_q_rad));
+  ControllerInput in;
+  in.engaged = true;
+  ControllerOutput out;
+  for (int k = 0; k < 20000; k += 7) {
+    in.time_s = k * kDt;
+    in.motor_position_rad = out.motor_goal_rad;
+    ASSERT_EQ(c.update(in, out), ControllerStatus::kOk) << "t=" << in.time_s;
+    const Eigen::Isometry3d achieved = fk.base_T_tool(out.q_target_rad);
+    const Eigen::Vector3d expected = c.base_T_tool_home().translation() +
+                                     0.005 * std::sin(0.5 * in.time_s) * p.reference.base_axis;
+    ASSERT_LT((achieved.translation() - expected).norm(), kPoseTol);
+    ASSERT_LT(rotation_error(achieved, c.base_T_tool_home()), kPoseTol);
+    ASSERT_TRUE(out.motor_goal_rad.isApprox(tr.motor_from_joint(out.q_target_rad), 1e-15));
+  }
+}
+
+TEST(Controller, HoldsOnNonFiniteMeasurement) {
+  const auto m = asymmetric();
+  const auto p = sine_params(m);
+  Controller c(m, p);
+  const Transmission tr(p.transmission);
+  const JointVector gamma0 = tr.motor_from_joint(p.home_q_rad);
+  c.reset(gamma0);
+  ControllerInput in;
+  in.engaged = true;
+  in.time_s = 2.0;
+  in.motor_position_rad = gamma0;
+  in.motor_position_rad[3] = std::numeric_limits<double>::quiet_NaN();
+  ControllerOutput out;
+  EXPECT_EQ(c.update(in, out), ControllerStatus::kInvalidInput);
+  EXPECT_EQ(out.motor_goal_rad, gamma0);
+  EXPECT_TRUE(out.motor_goal_rad.allFinite());
+}
+
+TEST(Controller, HoldsWhenTheTargetIsUnreachable) {
+  const auto m = asymmetric();
+  auto p = sine_params(m);
+  p.reference.amplitude_m = 5.0;  // far outside a dental arm's reach
+  p.max_joint_step_rad = 10.0;
+  Controller c(m, p);
+  const Transmission tr(p.transmission);
+  const JointVector gamma0 = tr.motor_from_joint(p.home_q_rad);
+  c.reset(gamma0);
+  ControllerInput in;
+  in.engaged = true;
+  in.motor_position_rad = gamma0;
+  in.time_s = std::numbers::pi;  // sin(0.5·π) = 1: the full 5 m
+  ControllerOutput out;
+  EXPECT_EQ(c.update(in, out), ControllerStatus::kIkFailed);
+  EXPECT_NE(out.ik_status, IkStatus::kOk);
+  EXPECT_EQ(out.motor_goal_rad, gamma0);
+}
+
+TEST(Controller, RefusesAJointStepLargerThanItsLimit) {
+  const auto m = asymmetric();
+  auto p = sine_params(m);
+  p.max_joint_step_rad = 1e-6;
+  Controller c(m, p);
+  const Transmission tr(p.transmission);
+  const JointVector gamma0 = tr.motor_from_joint(p.home_q_rad);
+  c.reset(gamma0);
+  ControllerInput in;
+  in.engaged = true;
+  in.motor_position_rad = gamma0;
+  in.time_s = 1.0;  // 2.4 mm from home in one tick
+  ControllerOutput out;
+  EXPECT_EQ(c.update(in, out), ControllerStatus::kStepTooLarge);
+  EXPECT_EQ(out.motor_goal_rad, gamma0);
+}
+
+TEST(Controller, SameInputsGiveTheSameBits) {
+  const auto m = asymmetric();
+  const auto p = sine_params(m);
+  Controller a(m, p);
+  Controller b(m, p);
+  const Transmission tr(p.transmission);
+  a.reset(tr.motor_from_joint(p.home_q_rad));
+  b.reset(tr.motor_from_joint(p.home_q_rad));
+  ControllerInput in;
+  in.engaged = true;
+  ControllerOutput oa;
+  ControllerOutput ob;
+  for (int k = 0; k < 5000; ++k) {
+    in.time_s = k * kDt;
+    in.motor_position_rad = oa.motor_goal_rad;
+    a.update(in, oa);
+    b.update(in, ob);
+    ASSERT_EQ(std::memcmp(oa.motor_goal_rad.data(), ob.motor_goal_rad.data(),
+                          sizeof(double) * kJointCount),
+              0);
+  }
+}
+
+}  // namespace
+}  // namespace teleop::core

@@ -1,0 +1,1 @@
+# Command-line tools. Each tool is one subfolder or one file here.
