@@ -6,3 +6,12 @@ teleop_test(teleop_io_tests    SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp    L
 teleop_test(teleop_app_tests   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp   LIBS teleop_app)
 # End-to-end: the built executables, run as a user would.
 teleop_test(teleop_e2e_tests   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/e2e/*.cpp   LIBS teleop_core)
+# teleop-kin is run by test/model/test_teleop_kin_tool.cpp: build it with the model tests.
+if(TARGET teleop-kin AND TARGET teleop_model_tests)
+  add_dependencies(teleop_model_tests teleop-kin)
+endif()
+# teleop-bench, run briefly so CI builds and exercises it (its figures are not asserted).
+if(TARGET teleop-bench)
+  add_test(NAME teleop_bench_smoke COMMAND teleop-bench --benchmark_min_time=0.01)
+  set_tests_properties(teleop_bench_smoke PROPERTIES TIMEOUT 120)
+endif()

@@ -1,1 +1,2 @@
 # Command-line tools. Each tool is one subfolder or one file here.
+add_subdirectory(teleop-kin)

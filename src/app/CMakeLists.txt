@@ -1,4 +1,10 @@
 # app: typed config, the fixed-rate loop, the state machine, the daemon.
 teleop_library(teleop_app SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
   PUBLIC teleop_core teleop_model teleop_hw_sim teleop_io Threads::Threads
-  PRIVATE yaml-cpp::yaml-cpp)
+  PRIVATE yaml-cpp::yaml-cpp CLI11::CLI11)
+target_compile_definitions(teleop_app PRIVATE TELEOP_VERSION="${PROJECT_VERSION}")
+
+# The daemon: main/teleopd.cpp only sequences the steps; everything else is in teleop_app.
+add_executable(teleopd ${CMAKE_CURRENT_SOURCE_DIR}/main/teleopd.cpp)
+target_link_libraries(teleopd PRIVATE teleop_app)
+teleop_target_defaults(teleopd)

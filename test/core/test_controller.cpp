@@ -22,8 +22,8 @@ KinematicModel asymmetric() {
 // with joint 5 a third of the way to its upper limit.
 JointVector home_joints(const KinematicModel& m) {
   JointVector q;
-  for (int j = 0; j < kJointCount; ++j) {
-    q[j] = 0.5 * (m.limits[j].lower_rad + m.limits[j].upper_rad);
+  for (std::size_t j = 0; j < m.limits.size(); ++j) {
+    q[static_cast<Eigen::Index>(j)] = 0.5 * (m.limits[j].lower_rad + m.limits[j].upper_rad);
   }
   q[4] += (m.limits[4].upper_rad - q[4]) / 3.0;
   return q;

@@ -28,6 +28,7 @@ struct KinematicModel {
   JointVector zero_offset_rad{JointVector::Zero()};
   /// Joint axis signs relative to the closed form's convention (+1 or −1).
   JointVector axis_sign{JointVector::Ones()};
+  /// Frame 6 is Rz(θ1)·Ry(π/2 − θ2 − θ3)·Rz(θ4)·Ry(θ5)·Rz(θ6) at O6 (z along the last axis).
   Eigen::Isometry3d wrist_T_tool{Eigen::Isometry3d::Identity()};    ///< O6 frame to tool0 (l5, l6)
   Eigen::Isometry3d wrist_T_sensor{Eigen::Isometry3d::Identity()};  ///< O6 frame to ft_sensor
   std::array<JointLimits, kJointCount> limits{};                    ///< per joint, URDF order

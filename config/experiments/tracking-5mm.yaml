@@ -1,0 +1,64 @@
+# The dental paper's motion-tracking test (Sec. V-A, Fig. 6(a)): a 5 mm sine at 0.5 rad/s along
+# the axis pressing the spring-loaded linear encoder, zero at first contact, no compensation and
+# no impedance, on the simulated tendon-sheath plant. Five cycles (4π s each) then stop:
+#   teleopd --config config/experiments/tracking-5mm.yaml --fast --duration 63 --summary-json s.json
+# The summary's "tracking" section should read peak_error_m ≈ 4.18e-3 and
+# reversal_dead_input_m ≈ 2.04e-3 (the paper's uncompensated figures). SI units throughout.
+
+loop:
+  rate_hz: 1000
+
+robot:
+  urdf: ../../urdf/dental_asymmetric.urdf
+
+transmission:
+  ratio: [2.0, 2.0, 2.0, 2.0, 2.0, 2.0]   # motor pulley half the joint pulley's radius
+
+controller:
+  # Every joint mid-range, the wrist tilted to a third of joint 5's upper limit: the tool above
+  # the encoder, pressing down.
+  home_q_rad: [0.0, 0.0, 0.0, 0.0, 0.6981317007977318, 0.0]
+  max_joint_step_rad: 0.01
+  profile_velocity_rad_s: 0.0   # the motors' highest; no hysteresis compensation either way
+  autostart: true
+
+reference:
+  waveform: sine
+  amplitude_m: 0.005
+  angular_frequency_rad_s: 0.5
+  axis: [0.0, 0.0, -1.0]        # down into the encoder
+
+hardware:
+  motors:
+    driver: sim
+    sim:
+      time_constant_s: 0.01     # DYNAMIXEL position loop
+      max_velocity_rad_s: 4.8   # XM430-W350 at 12 V
+  ft:
+    driver: sim
+  plant:
+    max_acceleration_rad_s2: 80.0
+    tendon:
+      # The same cable pair on every joint: 0.5 mm steel rope in ~1 m of coil sheath on 6 mm
+      # pulleys (readme-plant.md gives the argument).
+      backlash_rad: [0.019, 0.019, 0.019, 0.019, 0.019, 0.019]
+      slope: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
+      stiffness_Nm_per_rad: [0.8, 0.8, 0.8, 0.8, 0.8, 0.8]
+      deadband_rad: [0.004, 0.004, 0.004, 0.004, 0.004, 0.004]
+      friction_coefficient: [0.1, 0.1, 0.1, 0.1, 0.1, 0.1]
+      reference_bend_angle_rad: [3.14159, 3.14159, 3.14159, 3.14159, 3.14159, 3.14159]
+      friction_backlash_share: [0.8, 0.8, 0.8, 0.8, 0.8, 0.8]
+      bend_angle_rad: [3.14159, 3.14159, 3.14159, 3.14159, 3.14159, 3.14159]
+    environment:
+      kind: linear_encoder      # KTR2-15mm: spring-return plunger, always touching
+      axis: [0.0, 0.0, -1.0]
+      stiffness_N_per_m: 100.0  # 1.5 N over its 15 mm stroke
+      preload_N: 0.5
+    ft_sensor:
+      seed: 1
+    tracking:
+      enabled: true
+      motion_threshold_m: 1.0e-5
+
+log:
+  path: ""

@@ -1,0 +1,45 @@
+#pragma once
+// teleopd's whole configuration: loaded from YAML plus --set overrides, validated, typed.
+
+#include <span>
+#include <string>
+
+#include <teleop/app/config_error.hpp>
+#include <teleop/app/config_sections.hpp>
+
+namespace teleop::app {
+
+struct Config {
+  LoopConfig loop;                        ///< loop.*
+  RobotConfig robot;                      ///< robot.*
+  core::TransmissionParams transmission;  ///< transmission.*
+  ControllerConfig controller;            ///< controller.*
+  core::ReferenceParams reference;        ///< reference.*
+  HardwareConfig hardware;                ///< hardware.*
+  SafetyConfig safety;                    ///< safety.*
+  LogConfig log;                          ///< log.*
+
+  /// The controller's parameters, assembled from the sections that carry them.
+  [[nodiscard]] core::ControllerParams controller_params() const;
+};
+
+/// Every top-level section, in the order they are printed.
+void visit_config(ConfigVisitor& v, Config& c);
+
+struct LoadedConfig {
+  Config config;       ///< the validated values
+  KeyOrigins origins;  ///< where each key came from, for errors found after loading
+};
+
+/// Reads path, applies each override ("a.b.c=VALUE", VALUE parsed as YAML) and validates the
+/// result. Throws ConfigError with the one-line message on any problem.
+[[nodiscard]] LoadedConfig load_config(const std::string& path,
+                                       std::span<const std::string> overrides = {});
+
+/// The resolved config as YAML: every key, defaults included, units as comments.
+[[nodiscard]] std::string to_yaml(const Config& config);
+
+/// The configuration reference as a Markdown table: key, type, default, unit, meaning.
+[[nodiscard]] std::string config_reference_markdown();
+
+}  // namespace teleop::app

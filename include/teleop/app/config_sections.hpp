@@ -1,0 +1,116 @@
+#pragma once
+// The typed sections of teleopd's config, one struct per YAML section. The member initialisers
+// are the defaults (the only place they are written); each visit_* function, in its own
+// config_<section>.cpp, names the keys. See config_visitor.hpp for how to add a section.
+
+#include <array>
+#include <string>
+
+#include <teleop/app/config_plant.hpp>
+#include <teleop/app/config_visitor.hpp>
+#include <teleop/app/fixed_rate_loop.hpp>
+#include <teleop/core/controller.hpp>
+
+namespace teleop::app {
+
+/// loop: the fixed-rate loop thread.
+struct LoopConfig {
+  double rate_hz{1000.0};                     ///< tick rate [Hz]
+  RealtimeMode realtime{RealtimeMode::kOff};  ///< off | try | require
+  int priority{80};                           ///< SCHED_FIFO priority (try/require)
+  int cpu{-1};                                ///< CPU the loop thread is pinned to, -1 = none
+};
+
+/// robot: the kinematic model and the IK solution selection.
+struct RobotConfig {
+  std::string urdf;                     ///< URDF file (resolved against the config's folder)
+  core::IkSelectionWeights ik_weights;  ///< selection cost weights (dimensionless)
+};
+
+/// controller: the per-tick controller's own settings (the rest of ControllerParams comes from
+/// the transmission, reference and robot sections).
+struct ControllerConfig {
+  JointVector home_q_rad{JointVector::Zero()};  ///< joints at the home pose [rad]
+  double max_joint_step_rad{0.01};     ///< largest joint change per tick before a fault [rad]
+  double profile_velocity_rad_s{0.0};  ///< motor profile velocity, 0 = the highest [rad/s]
+  bool autostart{true};                ///< go from ready to following without a command
+};
+
+enum class MotorDriver { kSim, kDynamixel };
+enum class FtDriver { kSim, kAti };
+
+/// hardware.motors.sim: the foundation's simulated motors (first-order lag, velocity limit).
+struct SimMotorsConfig {
+  double time_constant_s{0.01};    ///< first-order lag of each motor [s]
+  double max_velocity_rad_s{4.8};  ///< highest motor speed (XM430-W350: 46 rpm) [rad/s]
+};
+
+/// hardware.motors.dynamixel: the DYNAMIXEL bus (the driver comes with the hardware issue).
+struct DynamixelConfig {
+  std::string port{"/dev/ttyUSB0"};                    ///< serial device of the U2D2
+  int baud_rate{4000000};                              ///< bus speed [bit/s]
+  std::array<int, kJointCount> ids{1, 2, 3, 4, 5, 6};  ///< motor IDs, joint 1 first
+};
+
+/// hardware.ft.ati: the ATI Net F/T box (the driver comes with the hardware issue).
+struct AtiConfig {
+  std::string address{"192.168.1.1"};  ///< IPv4 address of the Net F/T box
+  int port{49152};                     ///< RDT UDP port
+};
+
+struct MotorsConfig {
+  MotorDriver driver{MotorDriver::kSim};  ///< sim | dynamixel (required key)
+  SimMotorsConfig sim;
+  DynamixelConfig dynamixel;
+};
+
+struct FtConfig {
+  FtDriver driver{FtDriver::kSim};  ///< sim | ati (required key)
+  AtiConfig ati;
+};
+
+/// hardware: which driver serves each device, and its settings.
+struct HardwareConfig {
+  MotorsConfig motors;
+  FtConfig ft;
+  PlantConfig plant;  ///< the simulated arm behind motors.driver: sim
+  [[nodiscard]] bool all_simulated() const noexcept {
+    return motors.driver == MotorDriver::kSim && ft.driver == FtDriver::kSim;
+  }
+};
+
+/// safety: what the daemon does on faults and on stop.
+struct SafetyConfig {
+  bool torque_off_on_stop{true};      ///< turn motor torque off when the daemon stops
+  int max_consecutive_hw_errors{10};  ///< failed reads/writes in a row before a fault
+};
+
+/// log: the telemetry CSV.
+struct LogConfig {
+  std::string path;  ///< CSV file ("" = no log; --log FILE overrides)
+};
+
+inline constexpr std::array<std::pair<const char*, RealtimeMode>, 3> kRealtimeModeNames{
+    {{"off", RealtimeMode::kOff},
+     {"try", RealtimeMode::kTry},
+     {"require", RealtimeMode::kRequire}}};
+inline constexpr std::array<std::pair<const char*, core::Waveform>, 4> kWaveformNames{
+    {{"hold", core::Waveform::kHold},
+     {"sine", core::Waveform::kSine},
+     {"square", core::Waveform::kSquare},
+     {"triangle", core::Waveform::kTriangle}}};
+inline constexpr std::array<std::pair<const char*, MotorDriver>, 2> kMotorDriverNames{
+    {{"sim", MotorDriver::kSim}, {"dynamixel", MotorDriver::kDynamixel}}};
+inline constexpr std::array<std::pair<const char*, FtDriver>, 2> kFtDriverNames{
+    {{"sim", FtDriver::kSim}, {"ati", FtDriver::kAti}}};
+
+void visit_loop(ConfigVisitor& v, LoopConfig& c);
+void visit_robot(ConfigVisitor& v, RobotConfig& c);
+void visit_transmission(ConfigVisitor& v, core::TransmissionParams& c);
+void visit_controller(ConfigVisitor& v, ControllerConfig& c);
+void visit_reference(ConfigVisitor& v, core::ReferenceParams& c);
+void visit_hardware(ConfigVisitor& v, HardwareConfig& c);
+void visit_safety(ConfigVisitor& v, SafetyConfig& c);
+void visit_log(ConfigVisitor& v, LogConfig& c);
+
+}  // namespace teleop::app

@@ -1,0 +1,123 @@
+#pragma once
+// How a config section is described: one visit function per section names every key with its
+// type, range, unit and meaning, and that single description is used three ways — to read and
+// validate YAML (unknown keys, types, ranges, finiteness, with FILE:LINE), to print the resolved
+// config (--check-config), and to generate the README's configuration reference. The defaults
+// are the struct's member initialisers and live nowhere else.
+//
+// Adding a section (e.g. the simulated plant's):
+//   1. In its own header, a struct with documented defaults, e.g. `struct PlantConfig {...}`,
+//      and `void visit_plant(ConfigVisitor& v, PlantConfig& c);` in its own .cpp:
+//        v.number("backlash_rad", c.backlash_rad, {.unit = "rad", .doc = "...", .min = 0.0});
+//        v.section("environment", [&](ConfigVisitor& s) { ... });
+//   2. Add the struct as a member of app::Config (config.hpp).
+//   3. Call it from its parent: a top-level section from visit_config() (config.cpp), a nested
+//      one from its parent's visit function (e.g. v.section("sim", ...) in config_hardware.cpp).
+// Nothing else changes: reading, printing, --set and the reference table follow.
+
+#include <array>
+#include <cstddef>
+#include <functional>
+#include <limits>
+#include <span>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include <teleop/core/types.hpp>
+
+namespace teleop::app {
+
+inline constexpr double kUnbounded = std::numeric_limits<double>::infinity();
+
+/// Everything known about one key besides its name and value. Use designated initialisers.
+struct Field {
+  const char* unit{""};       ///< SI unit shown in comments and the reference ("" = none)
+  const char* doc{""};        ///< one-line meaning for the reference
+  bool required{false};       ///< the key must be present (there is no sensible default)
+  double min{-kUnbounded};    ///< smallest allowed value (numbers, integers, list elements)
+  double max{kUnbounded};     ///< largest allowed value
+  bool min_exclusive{false};  ///< min itself is not allowed (a strictly positive value)
+  bool nonzero{false};        ///< zero is not allowed (e.g. a signed gear ratio)
+  bool normalise{false};      ///< number lists: scaled to unit length (zero vector rejected)
+  bool path{false};           ///< text: a file path, resolved against the config file's folder
+};
+
+class ConfigVisitor {
+ public:
+  virtual ~ConfigVisitor() = default;
+  ConfigVisitor() = default;
+  ConfigVisitor(const ConfigVisitor&) = delete;
+  ConfigVisitor& operator=(const ConfigVisitor&) = delete;
+  ConfigVisitor(ConfigVisitor&&) = delete;
+  ConfigVisitor& operator=(ConfigVisitor&&) = delete;
+
+  /// A finite real number.
+  virtual void number(std::string_view key, double& value, const Field& field) = 0;
+  virtual void integer(std::string_view key, int& value, const Field& field) = 0;
+  virtual void boolean(std::string_view key, bool& value, const Field& field) = 0;
+  virtual void text(std::string_view key, std::string& value, const Field& field) = 0;
+  /// One of names; index is the position in names.
+  virtual void choice(std::string_view key, std::size_t& index, std::span<const char* const> names,
+                      const Field& field) = 0;
+  /// A list of exactly values.size() finite numbers.
+  virtual void numbers(std::string_view key, std::span<double> values, const Field& field) = 0;
+  /// A list of exactly values.size() integers.
+  virtual void integers(std::string_view key, std::span<int> values, const Field& field) = 0;
+  /// A nested mapping; an absent or empty one leaves every key at its default.
+  virtual void section(std::string_view key, const std::function<void(ConfigVisitor&)>& body,
+                       const Field& field = {}) = 0;
+  /// A list of mappings. count is the list's length (read: set from the YAML; the item callback
+  /// is then called for 0..count-1, in order, each with a visitor for that item).
+  virtual void list(std::string_view key, std::size_t& count,
+                    const std::function<void(std::size_t, ConfigVisitor&)>& item,
+                    const Field& field = {}) = 0;
+};
+
+/// An enum read as one of its names: table pairs each name with its value.
+template <class E, std::size_t N>
+void choice(ConfigVisitor& v, std::string_view key, E& value,
+            const std::array<std::pair<const char*, E>, N>& table, const Field& field) {
+  std::array<const char*, N> names{};
+  std::size_t index = 0;
+  for (std::size_t i = 0; i < N; ++i) {
+    names[i] = table[i].first;
+    if (table[i].second == value) index = i;
+  }
+  v.choice(key, index, names, field);
+  value = table[index].second;
+}
+
+/// The name of value in table ("?" when absent).
+template <class E, std::size_t N>
+const char* name_of(E value, const std::array<std::pair<const char*, E>, N>& table) {
+  for (const auto& [name, e] : table) {
+    if (e == value) return name;
+  }
+  return "?";
+}
+
+/// A fixed-size Eigen vector as a list of numbers.
+template <int Rows>
+void numbers(ConfigVisitor& v, std::string_view key, Eigen::Matrix<double, Rows, 1>& value,
+             const Field& field) {
+  v.numbers(key, std::span<double>(value.data(), static_cast<std::size_t>(Rows)), field);
+}
+
+/// A list of mappings into a std::vector; visit_item(ConfigVisitor&, T&) describes one item.
+template <class T, class F>
+void object_list(ConfigVisitor& v, std::string_view key, std::vector<T>& items, F visit_item,
+                 const Field& field = {}) {
+  std::size_t count = items.size();
+  v.list(
+      key, count,
+      [&](std::size_t i, ConfigVisitor& iv) {
+        if (items.size() <= i) items.resize(i + 1);
+        visit_item(iv, items[i]);
+      },
+      field);
+  items.resize(count);
+}
+
+}  // namespace teleop::app

@@ -1,0 +1,83 @@
+#pragma once
+// The daemon's run, step by step (main() only sequences these):
+//   Daemon(cli, config)  loads the URDF, builds the controller and the hardware and starts it,
+//                        opens the log and the summary file (errors: ConfigError → 2,
+//                        hw::HardwareError → 3);
+//   run()                the loop, until --duration, a signal, or a fault under --fast;
+//   finish()             hold, torque off where configured, flush the log, print the summary,
+//                        and return the exit code (0, or 4 when the run ended in a fault).
+// If anything throws, the destructor stops the loop and the hardware the same safe way.
+
+#include <chrono>
+#include <fstream>
+#include <functional>
+#include <memory>
+#include <ostream>
+#include <vector>
+
+#include <teleop/app/command_line.hpp>
+#include <teleop/app/config.hpp>
+#include <teleop/app/fixed_rate_loop.hpp>
+#include <teleop/app/hardware.hpp>
+#include <teleop/app/run_summary.hpp>
+#include <teleop/app/teleop_tick.hpp>
+#include <teleop/core/controller.hpp>
+#include <teleop/io/telemetry_log.hpp>
+
+namespace teleop::app {
+
+inline constexpr int kExitOk = 0;        ///< normal end
+inline constexpr int kExitUsage = 2;     ///< usage or config error
+inline constexpr int kExitHardware = 3;  ///< hardware not reachable at start
+inline constexpr int kExitFault = 4;     ///< the run ended in a fault
+inline constexpr int kExitInternal = 1;  ///< an unexpected exception (a bug)
+
+class Daemon {
+ public:
+  Daemon(const CommandLine& cli, const LoadedConfig& config);
+  ~Daemon();
+  Daemon(const Daemon&) = delete;
+  Daemon& operator=(const Daemon&) = delete;
+  Daemon(Daemon&&) = delete;
+  Daemon& operator=(Daemon&&) = delete;
+
+  /// Runs the loop to its end (blocks). SIGINT/SIGTERM end it after the current tick; a second
+  /// signal exits at once.
+  void run();
+  /// Stops the hardware, flushes the log, writes the summary; returns the exit code.
+  int finish(std::ostream& out);
+
+  /// Extension point: a component adds its part of the summary (called in finish()).
+  void add_summary_section(std::function<SummarySection()> make) {
+    summary_sections_.push_back(std::move(make));
+  }
+
+ private:
+  CommandLine cli_;
+  LoadedConfig loaded_;
+  core::KinematicModel model_;
+  std::unique_ptr<core::Controller> controller_;
+  std::unique_ptr<Hardware> hardware_;
+  std::unique_ptr<io::TelemetryLog> log_;
+  std::ofstream summary_file_;
+  std::unique_ptr<TeleopTick> tick_;
+  std::unique_ptr<FixedRateLoop> loop_;
+  std::vector<std::function<SummarySection()>> summary_sections_;
+  double wall_time_s_{0.0};
+};
+
+/// The URDF named by robot.urdf; a UrdfError becomes a ConfigError located at that key.
+[[nodiscard]] core::KinematicModel load_robot_model(const LoadedConfig& config);
+
+/// Checks between the command line and the config (--fast needs simulated hardware).
+void check_run_options(const CommandLine& cli, const LoadedConfig& config);
+
+/// --check-config: validates the URDF and the run options, prints the resolved config as YAML
+/// on out (notes on err), returns the exit code.
+[[nodiscard]] int check_config(const CommandLine& cli, const LoadedConfig& config,
+                               std::ostream& out, std::ostream& err);
+
+/// The catch-all of main(): prints one line for the exception on err, returns the exit code.
+[[nodiscard]] int report_fatal(std::exception_ptr error, std::ostream& err) noexcept;
+
+}  // namespace teleop::app

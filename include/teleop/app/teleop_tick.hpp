@@ -1,0 +1,112 @@
+#pragma once
+// The daemon's per-tick body: read the motors and the F/T sensor, run the state machine and the
+// controller, write the motors, step the simulated devices, push one telemetry sample.
+// Everything in on_tick is noexcept and allocation-free; faults are values that latch the fault
+// state (goals then hold), and under stop_on_fault (--fast) end the run.
+
+#include <array>
+#include <atomic>
+#include <cstdint>
+
+#include <teleop/app/fixed_rate_loop.hpp>
+#include <teleop/app/hardware.hpp>
+#include <teleop/app/state_machine.hpp>
+#include <teleop/core/controller.hpp>
+#include <teleop/io/telemetry_log.hpp>
+
+namespace teleop::app {
+
+enum class FaultKind : std::uint8_t {
+  kIkFailed,      ///< controller: no admissible IK solution while following
+  kStepTooLarge,  ///< controller: the solution jumped more than max_joint_step_rad
+  kInvalidInput,  ///< controller: a non-finite measurement
+  kMotorRead,     ///< too many failed motor reads in a row
+  kMotorWrite,    ///< too many failed motor writes in a row
+  kFtRead,        ///< too many failed F/T reads in a row
+};
+inline constexpr std::size_t kFaultKindCount = 6;
+
+[[nodiscard]] const char* to_string(FaultKind kind) noexcept;
+
+/// One latched fault.
+struct FaultRecord {
+  FaultKind kind{FaultKind::kIkFailed};  ///< what
+  std::uint64_t tick{0};                 ///< when (tick number)
+  double time_s{0.0};                    ///< when (nominal tick time) [s]
+  std::uint8_t detail{0};                ///< the IkStatus or HwResult behind it (enum value)
+};
+
+struct TickOptions {
+  double period_s{0.001};             ///< tick period, the step of the simulated devices [s]
+  bool autostart{true};               ///< ready → following without a command
+  bool stop_on_fault{false};          ///< end the run when a fault latches (--fast)
+  bool lossless_log{false};           ///< wait for log space instead of dropping (--fast)
+  int max_consecutive_hw_errors{10};  ///< failed reads/writes in a row that latch a fault
+};
+
+class TeleopTick final : public TickHandler {
+ public:
+  static constexpr std::size_t kMaxFaultRecords = 32;  ///< faults kept for the summary
+
+  /// log may be null (no telemetry); stop_requests, if given, is polled each tick (a signal
+  /// handler increments it). Every reference must outlive the loop.
+  TeleopTick(core::Controller& controller, Hardware& hardware, io::TelemetryLog* log,
+             const TickOptions& options, const std::atomic<int>* stop_requests = nullptr);
+
+  /// init → ready, once the hardware is started (before the loop).
+  void hardware_ready() noexcept { machine_.handle(Event::kHardwareReady); }
+  TickAction on_tick(std::uint64_t tick, double time_s) noexcept override;
+
+  /// From any thread (an operator command): acknowledged at the next tick.
+  void request_clear_fault() noexcept { clear_fault_.store(true, std::memory_order_release); }
+  void request_start() noexcept { start_.store(true, std::memory_order_release); }
+  void request_stop() noexcept { stop_.store(true, std::memory_order_release); }
+
+  // Read after the loop has ended.
+  [[nodiscard]] State state() const noexcept { return machine_.state(); }
+  [[nodiscard]] std::size_t fault_count() const noexcept { return fault_count_; }
+  [[nodiscard]] const std::array<FaultRecord, kMaxFaultRecords>& faults() const noexcept {
+    return faults_;
+  }
+  [[nodiscard]] std::uint64_t motor_read_errors() const noexcept { return motor_read_.total; }
+  [[nodiscard]] std::uint64_t motor_write_errors() const noexcept { return motor_write_.total; }
+  [[nodiscard]] std::uint64_t ft_read_errors() const noexcept { return ft_read_.total; }
+  [[nodiscard]] const core::ControllerOutput& last_output() const noexcept { return output_; }
+  [[nodiscard]] const hw::MotorState& last_motor_state() const noexcept { return motor_state_; }
+
+ private:
+  struct ErrorCounter {
+    std::uint64_t total{0};
+    int consecutive{0};
+  };
+
+  void count(hw::HwResult result, ErrorCounter& counter, FaultKind kind, std::uint64_t tick,
+             double time_s) noexcept;
+  void latch(FaultKind kind, std::uint8_t detail, std::uint64_t tick, double time_s) noexcept;
+  void fill_sample(std::uint64_t tick, double time_s) noexcept;
+
+  core::Controller& controller_;
+  Hardware& hardware_;
+  io::TelemetryLog* log_;
+  TickOptions options_;
+  const std::atomic<int>* stop_requests_;
+  std::atomic<bool> stop_{false};
+  std::atomic<bool> start_{false};
+  std::atomic<bool> clear_fault_{false};
+
+  StateMachine machine_;
+  double following_since_s_{0.0};
+  hw::MotorState motor_state_{};
+  hw::FtReading ft_reading_{};
+  core::ControllerInput input_{};
+  core::ControllerOutput output_{};
+  hw::MotorCommand command_{};
+  io::TelemetrySample sample_{};
+  ErrorCounter motor_read_{};
+  ErrorCounter motor_write_{};
+  ErrorCounter ft_read_{};
+  std::array<FaultRecord, kMaxFaultRecords> faults_{};
+  std::size_t fault_count_{0};
+};
+
+}  // namespace teleop::app

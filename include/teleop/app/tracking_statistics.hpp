@@ -1,0 +1,67 @@
+#pragma once
+// Scores a motion-tracking run (the dental paper's Fig. 6) from the log's ground truth: the
+// desired displacement along the reference axis against the tool's true displacement along it,
+// both zeroed where the run starts (the paper's zero at first contact). Runs off the loop thread
+// (the telemetry writer's observer); it stores the samples and computes at the end.
+//
+// Every statistic is over the steady state: the cycles after the first (t ≥ t0 + 2π/ω, t0 the
+// first following sample), so phase I's start-up slack does not count. e = desired − measured.
+//   peak_error_m           mean of |e| at the desired trajectory's extremes (each local max
+//                          and min of the desired, both signs)
+//   reversal_dead_input_m  mean over the top reversals of the desired displacement travelled
+//                          back from the top before the measured has moved back by
+//                          motion_threshold_m from its peak (phase III of Fig. 6(d))
+//   mean_abs_error_m, rms_error_m, max_abs_error_m   of e over the samples
+//   p2p_error_m            max(e) − min(e)
+// A statistic with nothing to average (a run shorter than two cycles) is NaN.
+
+#include <cstddef>
+#include <vector>
+
+#include <teleop/core/types.hpp>
+
+namespace teleop::app {
+
+inline constexpr double kDefaultMotionThreshold_m = 1e-5;  ///< "has moved": 10 µm
+
+struct TrackingSummary {
+  Eigen::Vector3d axis{Eigen::Vector3d::UnitX()};  ///< scoring axis in base_link (unit)
+  double peak_error_m{0.0};                        ///< mean |e| at the desired extremes [m]
+  double reversal_dead_input_m{0.0};               ///< phase III dead input at the top [m]
+  double mean_abs_error_m{0.0};                    ///< mean |e| [m]
+  double rms_error_m{0.0};                         ///< root mean square of e [m]
+  double max_abs_error_m{0.0};                     ///< largest |e| [m]
+  double p2p_error_m{0.0};                         ///< max e − min e [m]
+  int extremes{0};                                 ///< desired extremes scored
+  int reversals{0};                                ///< top reversals scored
+  std::size_t samples{0};                          ///< steady-state samples scored
+};
+
+class TrackingStatistics {
+ public:
+  /// axis: the reference's direction in base_link; angular_frequency_rad_s: its ω (one cycle is
+  /// skipped); motion_threshold_m: how far the measured must move to count as moving.
+  TrackingStatistics(const Eigen::Vector3d& axis, double angular_frequency_rad_s,
+                     double motion_threshold_m = kDefaultMotionThreshold_m);
+
+  /// One sample: the desired displacement [m] and the tool's true position [m]; samples before
+  /// the first following one are ignored (the first following one sets both zeros).
+  void add(double time_s, double desired_m, const Eigen::Vector3d& base_p_tool_true_m,
+           bool following);
+
+  [[nodiscard]] TrackingSummary compute() const;
+  [[nodiscard]] std::size_t size() const noexcept { return time_s_.size(); }
+
+ private:
+  Eigen::Vector3d axis_;
+  double period_s_;
+  double threshold_m_;
+  bool started_{false};
+  Eigen::Vector3d base_p_zero_{Eigen::Vector3d::Zero()};
+  double desired_zero_m_{0.0};
+  std::vector<double> time_s_;
+  std::vector<double> desired_m_;
+  std::vector<double> measured_m_;
+};
+
+}  // namespace teleop::app

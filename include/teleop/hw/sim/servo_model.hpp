@@ -1,0 +1,50 @@
+#pragma once
+// One DYNAMIXEL X-series in position mode, as the plant sees it: the goal is quantised to the
+// 4096-tick encoder, followed through a first-order lag bounded by the profile velocity and
+// acceleration (a trapezoid that brakes in time), and the present position is reported in ticks.
+// Allocation-free; state advanced only by step().
+
+namespace teleop::hw::sim {
+
+inline constexpr double kDynamixelTicksPerTurn = 4096.0;  ///< X-series encoder resolution
+
+struct ServoParams {
+  double time_constant_s{0.01};          ///< first-order lag of the position loop [s]
+  double max_velocity_rad_s{4.8};        ///< highest speed (XM430-W350, 46 rpm at 12 V) [rad/s]
+  double max_acceleration_rad_s2{80.0};  ///< highest acceleration (profile acceleration 0) [rad/s²]
+  double profile_acceleration_rad_s2{
+      0.0};  ///< configured profile acceleration, 0 = highest [rad/s²]
+  double ticks_per_turn{kDynamixelTicksPerTurn};  ///< encoder ticks per motor turn
+};
+
+class ServoModel {
+ public:
+  explicit ServoModel(const ServoParams& params = {}) noexcept;
+
+  /// Places the motor at rest on the tick nearest position_rad (the goal too).
+  void reset(double position_rad) noexcept;
+  /// Latches a goal [rad] and a profile velocity [rad/s] (0 or above the highest: the highest).
+  void command(double goal_rad, double profile_velocity_rad_s) noexcept;
+  void step(double dt_s) noexcept;
+
+  [[nodiscard]] double position_rad() const noexcept {
+    return position_rad_;
+  }  ///< true shaft angle
+  [[nodiscard]] double velocity_rad_s() const noexcept { return velocity_rad_s_; }
+  /// What the encoder reports: the shaft angle rounded to whole ticks [rad].
+  [[nodiscard]] double reported_position_rad() const noexcept;
+  [[nodiscard]] double goal_rad() const noexcept { return goal_rad_; }  ///< quantised goal [rad]
+  [[nodiscard]] const ServoParams& params() const noexcept { return params_; }
+
+ private:
+  [[nodiscard]] double quantise(double angle_rad) const noexcept;
+
+  ServoParams params_;
+  double tick_rad_;
+  double position_rad_{0.0};
+  double velocity_rad_s_{0.0};
+  double goal_rad_{0.0};
+  double speed_limit_rad_s_;
+};
+
+}  // namespace teleop::hw::sim

@@ -1,0 +1,67 @@
+#pragma once
+// One joint's pair of tendons in sheaths (cable-conduit paper, Sec. 2.1, Fig. 2), in joint-angle
+// units: u is the motor angle mapped to the joint through the nominal ratio, q the joint output.
+//
+//   u ──[backlash: width b, slope c]── y ──[pretension dead band w, stiffness k]── q ── load τ
+//
+// The backlash is the friction hysteresis of the sheath: after a reversal the motor must turn
+// the friction profile along the sheath around before the far end moves. Its friction part grows
+// with the capstan exponent μφ, and so does the compliance, because a load at the joint becomes a
+// tension e^(μφ) larger at the motor and the stretch is the integral of the tension profile.
+// Both are given at a reference bend angle φ_ref (as measured on the bench) and scaled to φ:
+//   b(φ) = b_ref·((1 − s) + s·h(μφ)/h(μφ_ref)),  h(x) = (2·cosh x − 2)/x   (profile reversal)
+//   k(φ) = k_ref·g(μφ_ref)/g(μφ),                g(x) = (e^x − 1)/x        (loaded stretch)
+// with s the share of b that is sheath friction (the rest is play at the pulleys).
+
+namespace teleop::hw::sim {
+
+struct TendonSheathParams {
+  double backlash_rad{0.02};         ///< hysteresis width b at the reference bend angle [rad]
+  double slope{1.0};                 ///< backlash slope c, output per input in a stroke [-]
+  double stiffness_Nm_per_rad{5.0};  ///< elastic stiffness k at the reference bend [N·m/rad]
+  double deadband_rad{0.0};  ///< width w where neither tendon is taut (low pretension) [rad]
+  double friction_coefficient{0.1};          ///< tendon-sheath friction μ [-]
+  double reference_bend_angle_rad{3.14159};  ///< total sheath bend φ_ref where b, k hold [rad]
+  double friction_backlash_share{0.8};       ///< share s of b that is sheath friction [-]
+};
+
+/// Capstan stretch factor g(x) = (e^x − 1)/x, 1 at x = 0.
+[[nodiscard]] double capstan_stretch_factor(double mu_phi) noexcept;
+/// Friction-profile reversal factor h(x) = (2·cosh x − 2)/x, ≈ x for small x.
+[[nodiscard]] double capstan_reversal_factor(double mu_phi) noexcept;
+
+class TendonSheathJoint {
+ public:
+  explicit TendonSheathJoint(const TendonSheathParams& params = {}) noexcept;
+
+  /// Sets the sheath's total bend angle φ [rad]; b and k follow (the configuration change).
+  void set_bend_angle(double bend_angle_rad) noexcept;
+  /// Places the joint at rest at input_rad, the backlash centred (as after pretensioning).
+  void reset(double input_rad) noexcept;
+
+  /// Drives the backlash with the input u [rad]; returns y, the tendon's far-end position.
+  double drive(double input_rad) noexcept;
+  /// Where a joint loaded by an external torque of sign load_sign rests before the elastic
+  /// stretch: the dead band's edge y + sgn·w/2 (the load pulls the slack out; the output is then
+  /// q = edge + τ/k).
+  [[nodiscard]] double loaded_edge_rad(double load_sign) const noexcept;
+  /// The unloaded output: the previous output kept if still within the dead band around y.
+  [[nodiscard]] double unloaded_output_rad(double q_previous_rad) const noexcept;
+
+  [[nodiscard]] double backlash_rad() const noexcept { return backlash_rad_; }  ///< b(φ) [rad]
+  [[nodiscard]] double stiffness_Nm_per_rad() const noexcept { return stiffness_; }  ///< k(φ)
+  [[nodiscard]] double compliance_rad_per_Nm() const noexcept { return 1.0 / stiffness_; }
+  [[nodiscard]] double far_end_rad() const noexcept { return y_; }  ///< y [rad]
+  [[nodiscard]] double bend_angle_rad() const noexcept { return bend_angle_rad_; }
+  [[nodiscard]] const TendonSheathParams& params() const noexcept { return params_; }
+
+ private:
+  TendonSheathParams params_;
+  double bend_angle_rad_;
+  double backlash_rad_;
+  double stiffness_;
+  double anchor_rad_{0.0};  // input and output at reset: the slope scales displacements from it
+  double y_{0.0};
+};
+
+}  // namespace teleop::hw::sim

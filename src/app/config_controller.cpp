@@ -1,0 +1,20 @@
+#include <teleop/app/config_sections.hpp>
+
+namespace teleop::app {
+
+void visit_controller(ConfigVisitor& v, ControllerConfig& c) {
+  numbers(v, "home_q_rad", c.home_q_rad,
+          {.unit = "rad", .doc = "joint angles of the home pose the reference is added to"});
+  v.number("max_joint_step_rad", c.max_joint_step_rad,
+           {.unit = "rad",
+            .doc = "largest joint change in one tick; more is a fault (step_too_large)",
+            .min = 0.0,
+            .max = 1.0,
+            .min_exclusive = true});
+  v.number("profile_velocity_rad_s", c.profile_velocity_rad_s,
+           {.unit = "rad/s", .doc = "motor profile velocity; 0 = the motor's highest", .min = 0.0});
+  v.boolean("autostart", c.autostart,
+            {.doc = "enter following as soon as the hardware is ready (else wait for a command)"});
+}
+
+}  // namespace teleop::app

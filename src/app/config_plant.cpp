@@ -1,0 +1,145 @@
+#include <array>
+#include <cmath>
+#include <utility>
+
+#include <teleop/app/config_plant.hpp>
+
+namespace teleop::app {
+
+namespace {
+
+inline constexpr std::array<std::pair<const char*, hw::sim::EnvironmentKind>, 3> kEnvironmentNames{
+    {{"free_space", hw::sim::EnvironmentKind::kFreeSpace},
+     {"linear_encoder", hw::sim::EnvironmentKind::kLinearEncoder},
+     {"stiff_plate", hw::sim::EnvironmentKind::kStiffPlate}}};
+
+void visit_tendon(ConfigVisitor& v, PlantTendonConfig& c) {
+  numbers(
+      v, "backlash_rad", c.backlash_rad,
+      {.unit = "rad", .doc = "hysteresis width b at the reference bend, per joint", .min = 0.0});
+  numbers(v, "slope", c.slope,
+          {.doc = "backlash slope c, joint output per input in a stroke",
+           .min = 0.0,
+           .max = 2.0,
+           .min_exclusive = true});
+  numbers(v, "stiffness_Nm_per_rad", c.stiffness_Nm_per_rad,
+          {.unit = "N·m/rad",
+           .doc = "cable pair's stiffness k at the reference bend",
+           .min = 0.0,
+           .min_exclusive = true});
+  numbers(v, "deadband_rad", c.deadband_rad,
+          {.unit = "rad", .doc = "dead band w where pretension is too low", .min = 0.0});
+  numbers(v, "friction_coefficient", c.friction_coefficient,
+          {.doc = "tendon-sheath friction mu (capstan e^(mu phi))", .min = 0.0, .max = 2.0});
+  numbers(v, "reference_bend_angle_rad", c.reference_bend_angle_rad,
+          {.unit = "rad", .doc = "total sheath bend at which b and k hold", .min = 0.0});
+  numbers(
+      v, "friction_backlash_share", c.friction_backlash_share,
+      {.doc = "share of b that is sheath friction (scales with the bend)", .min = 0.0, .max = 1.0});
+  numbers(v, "bend_angle_rad", c.bend_angle_rad,
+          {.unit = "rad", .doc = "total sheath bend at start", .min = 0.0});
+}
+
+void visit_environment(ConfigVisitor& v, hw::sim::EnvironmentParams& c) {
+  choice(v, "kind", c.kind, kEnvironmentNames,
+         {.doc = "free_space, linear_encoder (always touching) or stiff_plate (when pressed)"});
+  numbers(v, "axis", c.base_axis,
+          {.doc = "push direction in base_link (normalised)", .normalise = true});
+  v.number("stiffness_N_per_m", c.stiffness_N_per_m,
+           {.unit = "N/m", .doc = "spring or plate stiffness", .min = 0.0});
+  v.number("preload_N", c.preload_N,
+           {.unit = "N", .doc = "encoder spring force at the contact point", .min = 0.0});
+  v.number("contact_offset_m", c.contact_offset_m,
+           {.unit = "m", .doc = "contact point along the axis from the tool's rest at start"});
+}
+
+void visit_ft_sensor(ConfigVisitor& v, hw::sim::FtSensorParams& c) {
+  numbers(v, "bias", c.bias, {.unit = "N, N·m", .doc = "offset on Fx Fy Fz Tx Ty Tz"});
+  numbers(v, "noise_stddev", c.noise_stddev,
+          {.unit = "N, N·m", .doc = "Gaussian noise sigma per axis", .min = 0.0});
+  numbers(v, "range", c.range,
+          {.unit = "N, N·m",
+           .doc = "saturation per axis (mini45 SI-290-10)",
+           .min = 0.0,
+           .min_exclusive = true});
+  int seed = static_cast<int>(c.seed);
+  v.integer("seed", seed, {.doc = "noise seed: the same seed gives the same bits", .min = 0});
+  c.seed = static_cast<std::uint64_t>(seed);
+}
+
+}  // namespace
+
+void visit_plant(ConfigVisitor& v, PlantConfig& c) {
+  v.number("max_acceleration_rad_s2", c.max_acceleration_rad_s2,
+           {.unit = "rad/s^2",
+            .doc = "motors' highest acceleration",
+            .min = 0.0,
+            .min_exclusive = true});
+  v.number("profile_acceleration_rad_s2", c.profile_acceleration_rad_s2,
+           {.unit = "rad/s^2", .doc = "motors' profile acceleration, 0 = the highest", .min = 0.0});
+  v.section("tendon", [&](ConfigVisitor& s) { visit_tendon(s, c.tendon); });
+  v.section("configuration_change", [&](ConfigVisitor& s) {
+    s.boolean("enabled", c.configuration_change.enabled,
+              {.doc = "change the sheaths' bend during the run"});
+    s.number("time_s", c.configuration_change.time_s,
+             {.unit = "s", .doc = "when the bend changes (plant time)", .min = 0.0});
+    numbers(s, "bend_angle_rad", c.configuration_change.bend_angle_rad,
+            {.unit = "rad", .doc = "total sheath bend after the change", .min = 0.0});
+  });
+  v.section("environment", [&](ConfigVisitor& s) { visit_environment(s, c.environment); });
+  v.section("ft_sensor", [&](ConfigVisitor& s) { visit_ft_sensor(s, c.ft_sensor); });
+  v.section("output_encoder", [&](ConfigVisitor& s) {
+    s.boolean("enabled", c.output_encoder,
+              {.doc = "the controller gets an output encoder (else it sees only the motors)"});
+    s.boolean("joints", c.encoder.joints, {.doc = "encoders on the joints"});
+    s.number("joint_ticks_per_turn", c.encoder.joint_ticks_per_turn,
+             {.unit = "1/turn", .doc = "joint encoder resolution", .min = 1.0});
+    s.boolean("linear", c.encoder.linear, {.doc = "a linear encoder along the environment's axis"});
+    s.number("linear_resolution_m", c.encoder.linear_resolution_m,
+             {.unit = "m", .doc = "linear encoder resolution", .min = 0.0});
+  });
+  v.section("tracking", [&](ConfigVisitor& s) {
+    s.boolean("enabled", c.tracking.enabled,
+              {.doc = "score the run against the ground truth (summary section tracking)"});
+    s.number("motion_threshold_m", c.tracking.motion_threshold_m,
+             {.unit = "m",
+              .doc = "how far the tool must move to count as moving",
+              .min = 0.0,
+              .min_exclusive = true});
+  });
+}
+
+hw::sim::TendonSheathPlantParams plant_params(const PlantConfig& plant,
+                                              double motor_time_constant_s,
+                                              double motor_max_velocity_rad_s,
+                                              const core::TransmissionParams& transmission,
+                                              const JointVector& home_q_rad) {
+  hw::sim::TendonSheathPlantParams p;
+  const PlantTendonConfig& t = plant.tendon;
+  for (int i = 0; i < kJointCount; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    p.servos[k].time_constant_s = motor_time_constant_s;
+    p.servos[k].max_velocity_rad_s = motor_max_velocity_rad_s;
+    p.servos[k].max_acceleration_rad_s2 = plant.max_acceleration_rad_s2;
+    p.servos[k].profile_acceleration_rad_s2 = plant.profile_acceleration_rad_s2;
+    p.tendons[k].backlash_rad = t.backlash_rad[i];
+    p.tendons[k].slope = t.slope[i];
+    p.tendons[k].stiffness_Nm_per_rad = t.stiffness_Nm_per_rad[i];
+    p.tendons[k].deadband_rad = t.deadband_rad[i];
+    p.tendons[k].friction_coefficient = t.friction_coefficient[i];
+    p.tendons[k].reference_bend_angle_rad = t.reference_bend_angle_rad[i];
+    p.tendons[k].friction_backlash_share = t.friction_backlash_share[i];
+  }
+  p.bend_angle_rad = t.bend_angle_rad;
+  p.transmission = transmission;
+  p.environment = plant.environment;
+  p.ft_sensor = plant.ft_sensor;
+  if (plant.configuration_change.enabled) {
+    p.configuration_change.time_s = plant.configuration_change.time_s;
+    p.configuration_change.bend_angle_rad = plant.configuration_change.bend_angle_rad;
+  }
+  p.initial_q_rad = home_q_rad;
+  return p;
+}
+
+}  // namespace teleop::app

@@ -1,0 +1,174 @@
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include <teleop/app/daemon.hpp>
+#include <teleop/app/tracking_section.hpp>
+
+#include "stop_signals.hpp"
+
+namespace teleop::app {
+
+namespace {
+
+LoopOptions loop_options(const LoopConfig& loop, const CommandLine& cli) {
+  LoopOptions options;
+  options.rate_hz = loop.rate_hz;
+  options.realtime = loop.realtime;
+  options.priority = loop.priority;
+  options.cpu = loop.cpu;
+  options.simulated_time = cli.fast;
+  if (cli.duration_s > 0.0) {
+    // At least one tick: a duration shorter than a period must not mean "forever".
+    const double ticks = std::max(1.0, std::round(cli.duration_s * loop.rate_hz));
+    options.max_ticks = static_cast<std::uint64_t>(ticks);
+  }
+  return options;
+}
+
+std::string describe(const FaultRecord& f) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "%s at tick %llu (t = %.6g s)", to_string(f.kind),
+                static_cast<unsigned long long>(f.tick), f.time_s);
+  return buf;
+}
+
+}  // namespace
+
+Daemon::Daemon(const CommandLine& cli, const LoadedConfig& config) : cli_(cli), loaded_(config) {
+  check_run_options(cli_, loaded_);
+  const Config& c = loaded_.config;
+  if (!cli_.log_path.empty()) {
+    loaded_.config.log.path = cli_.log_path;
+    loaded_.origins.set("log.path", "--log");
+  }
+  model_ = load_robot_model(loaded_);
+  controller_ = std::make_unique<core::Controller>(model_, c.controller_params());
+
+  // Files first: a bad path should fail before the motors get torque.
+  if (!cli_.summary_json.empty()) {
+    summary_file_.open(cli_.summary_json);
+    if (!summary_file_) {
+      throw ConfigError("--summary-json", "--summary-json", "cannot open the file for writing",
+                        cli_.summary_json);
+    }
+  }
+  // A simulated run with a moving reference is scored against the plant's ground truth, off
+  // the loop thread: the log's writer hands each sample to the tracking statistics.
+  io::TelemetryLog::Observer observer;
+  if (c.hardware.motors.driver == MotorDriver::kSim && c.hardware.plant.tracking.enabled &&
+      c.reference.waveform != core::Waveform::kHold) {
+    auto tracking = std::make_shared<TrackingStatistics>(
+        c.reference.base_axis, c.reference.angular_frequency_rad_s,
+        c.hardware.plant.tracking.motion_threshold_m);
+    observer = [tracking](const io::TelemetrySample& sample) {
+      tracking->add(sample.time_s, sample.reference_m, sample.base_p_tool_true_m,
+                    sample.state == static_cast<std::uint8_t>(State::kFollowing));
+    };
+    add_summary_section([tracking] { return tracking_section(tracking->compute()); });
+  }
+  if (!c.log.path.empty() || observer) {
+    try {
+      log_ = std::make_unique<io::TelemetryLog>(c.log.path, observer);
+    } catch (const std::runtime_error& e) {
+      throw loaded_.origins.error("log.path", e.what(), c.log.path);
+    }
+  }
+
+  hardware_ = make_hardware(c, model_);
+  hardware_->start();
+
+  TickOptions tick;
+  tick.period_s = 1.0 / c.loop.rate_hz;
+  tick.autostart = c.controller.autostart;
+  tick.stop_on_fault = cli_.fast;
+  tick.lossless_log = cli_.fast;  // no deadline to keep: every tick is logged
+  tick.max_consecutive_hw_errors = c.safety.max_consecutive_hw_errors;
+  tick_ = std::make_unique<TeleopTick>(*controller_, *hardware_, log_.get(), tick,
+                                       &detail::stop_signal_count());
+  tick_->hardware_ready();
+  loop_ = std::make_unique<FixedRateLoop>(loop_options(c.loop, cli_));
+}
+
+Daemon::~Daemon() {
+  // Also the exception path: no tick may run once the hardware is stopped.
+  if (loop_) {
+    loop_->request_stop();
+    loop_->join();
+  }
+  if (hardware_) hardware_->stop(loaded_.config.safety.torque_off_on_stop);
+}
+
+void Daemon::run() {
+  detail::install_stop_handlers();
+  const auto started = std::chrono::steady_clock::now();
+  {
+    const detail::ScopedSignalBlock block;  // the threads started here never take the signals
+    if (log_) log_->start();
+    try {
+      loop_->start(*tick_);
+    } catch (const std::runtime_error& e) {
+      if (loaded_.config.loop.realtime != RealtimeMode::kRequire) throw;
+      throw loaded_.origins.error("loop.realtime", e.what(), "require");
+    }
+  }
+  loop_->join();
+  wall_time_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+}
+
+int Daemon::finish(std::ostream& out) {
+  const Config& c = loaded_.config;
+  RunSummary s;
+  s.state = to_string(tick_->state());  // before stopping: following, fault or stopping
+  hardware_->stop(c.safety.torque_off_on_stop);
+  if (log_) {
+    try {
+      log_->stop_and_flush();
+    } catch (const std::runtime_error& e) {
+      s.warnings.emplace_back(e.what());
+    }
+  }
+
+  const LoopStats& stats = loop_->stats();
+  s.ticks = stats.ticks;
+  s.rate_hz = c.loop.rate_hz;
+  s.duration_s = static_cast<double>(stats.ticks) / c.loop.rate_hz;
+  s.wall_time_s = wall_time_s_;
+  s.fast = cli_.fast;
+  for (std::size_t i = 0; i < tick_->fault_count(); ++i) {
+    if (i == TeleopTick::kMaxFaultRecords) {
+      s.faults.push_back(std::to_string(tick_->fault_count() - i) + " more");
+      break;
+    }
+    s.faults.push_back(describe(tick_->faults()[i]));
+  }
+  s.overruns = stats.overruns;
+  s.skipped_periods = stats.skipped_periods;
+  s.tick_compute_us = quantiles_us(stats.compute);
+  if (!cli_.fast) s.wakeup_latency_us = quantiles_us(stats.wakeup_latency);
+  s.realtime_applied = stats.realtime_applied;
+  for (const auto& w : loop_->warnings()) s.warnings.push_back(w);
+  s.motor_read_errors = tick_->motor_read_errors();
+  s.motor_write_errors = tick_->motor_write_errors();
+  s.ft_read_errors = tick_->ft_read_errors();
+  if (log_) {
+    s.log_path = log_->path();
+    s.samples_written = log_->samples_written();
+    s.samples_dropped = log_->samples_dropped();
+  }
+  s.exit_code = tick_->state() == State::kFault ? kExitFault : kExitOk;
+  for (const auto& make : summary_sections_) s.sections.push_back(make());
+
+  out << to_text(s) << std::flush;
+  if (summary_file_.is_open()) {
+    summary_file_ << to_json(s);
+    summary_file_.close();
+    if (!summary_file_) {
+      std::fprintf(stderr, "--summary-json: %s: write failed\n", cli_.summary_json.c_str());
+    }
+  }
+  return s.exit_code;
+}
+
+}  // namespace teleop::app

@@ -1,0 +1,70 @@
+// The checks made before the loop starts, and the mapping of start-up exceptions to exit codes.
+
+#include <teleop/app/daemon.hpp>
+#include <teleop/hw/hardware_error.hpp>
+#include <teleop/model/urdf_loader.hpp>
+
+namespace teleop::app {
+
+core::KinematicModel load_robot_model(const LoadedConfig& config) {
+  const std::string& path = config.config.robot.urdf;
+  try {
+    return model::load_urdf(path);
+  } catch (const std::exception& e) {  // UrdfError, or urdfdom's own complaint
+    throw config.origins.error("robot.urdf", e.what(), path);
+  }
+}
+
+void check_run_options(const CommandLine& cli, const LoadedConfig& config) {
+  const HardwareConfig& hw = config.config.hardware;
+  if (!cli.fast) return;
+  if (hw.motors.driver != MotorDriver::kSim) {
+    throw config.origins.error("hardware.motors.driver", "--fast needs simulated hardware",
+                               name_of(hw.motors.driver, kMotorDriverNames));
+  }
+  if (hw.ft.driver != FtDriver::kSim) {
+    throw config.origins.error("hardware.ft.driver", "--fast needs simulated hardware",
+                               name_of(hw.ft.driver, kFtDriverNames));
+  }
+}
+
+int check_config(const CommandLine& cli, const LoadedConfig& config, std::ostream& out,
+                 std::ostream& err) {
+  check_run_options(cli, config);
+  (void)load_robot_model(config);
+  const HardwareConfig& hw = config.config.hardware;
+  if (hw.motors.driver == MotorDriver::kDynamixel) {
+    err << "note: hardware.motors.driver: the dynamixel driver is not built yet; a run exits 3\n";
+  }
+  if (hw.ft.driver == FtDriver::kAti) {
+    err << "note: hardware.ft.driver: the ati driver is not built yet; a run exits 3\n";
+  }
+  out << "# " << config.origins.file() << ": valid (URDF " << config.config.robot.urdf
+      << " checked)\n"
+      << to_yaml(config.config);
+  return kExitOk;
+}
+
+int report_fatal(std::exception_ptr error, std::ostream& err) noexcept {
+  try {
+    try {
+      std::rethrow_exception(error);
+    } catch (const ConfigError& e) {
+      err << e.what() << '\n';
+      return kExitUsage;
+    } catch (const hw::HardwareError& e) {
+      err << e.what() << '\n';
+      return kExitHardware;
+    } catch (const std::exception& e) {
+      err << "teleopd: internal error: " << e.what() << '\n';
+      return kExitInternal;
+    } catch (...) {
+      err << "teleopd: internal error: unknown exception\n";
+      return kExitInternal;
+    }
+  } catch (...) {
+    return kExitInternal;  // the stream itself failed
+  }
+}
+
+}  // namespace teleop::app

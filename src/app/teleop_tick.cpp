@@ -1,0 +1,140 @@
+#include <chrono>
+
+#include <teleop/app/teleop_tick.hpp>
+
+namespace teleop::app {
+
+const char* to_string(FaultKind kind) noexcept {
+  switch (kind) {
+    case FaultKind::kIkFailed:
+      return "ik_failed";
+    case FaultKind::kStepTooLarge:
+      return "step_too_large";
+    case FaultKind::kInvalidInput:
+      return "invalid_input";
+    case FaultKind::kMotorRead:
+      return "motor_read_errors";
+    case FaultKind::kMotorWrite:
+      return "motor_write_errors";
+    case FaultKind::kFtRead:
+      return "ft_read_errors";
+  }
+  return "unknown";
+}
+
+TeleopTick::TeleopTick(core::Controller& controller, Hardware& hardware, io::TelemetryLog* log,
+                       const TickOptions& options, const std::atomic<int>* stop_requests)
+    : controller_(controller),
+      hardware_(hardware),
+      log_(log),
+      options_(options),
+      stop_requests_(stop_requests) {}
+
+void TeleopTick::latch(FaultKind kind, std::uint8_t detail, std::uint64_t tick,
+                       double time_s) noexcept {
+  if (!machine_.handle(Event::kFault)) return;  // already latched (or stopping)
+  if (fault_count_ < kMaxFaultRecords) faults_[fault_count_] = {kind, tick, time_s, detail};
+  ++fault_count_;
+}
+
+void TeleopTick::count(hw::HwResult result, ErrorCounter& counter, FaultKind kind,
+                       std::uint64_t tick, double time_s) noexcept {
+  if (result == hw::HwResult::kOk) {
+    counter.consecutive = 0;
+    return;
+  }
+  ++counter.total;
+  if (++counter.consecutive >= options_.max_consecutive_hw_errors) {
+    latch(kind, static_cast<std::uint8_t>(result), tick, time_s);
+  }
+}
+
+TickAction TeleopTick::on_tick(std::uint64_t tick, double time_s) noexcept {
+  const auto started = std::chrono::steady_clock::now();
+
+  const hw::HwResult motor_read = hardware_.motors->read(motor_state_);
+  count(motor_read, motor_read_, FaultKind::kMotorRead, tick, time_s);
+  count(hardware_.ft->read(ft_reading_), ft_read_, FaultKind::kFtRead, tick, time_s);
+
+  // Requests from other threads, then the automatic transitions.
+  const bool stop = stop_.load(std::memory_order_acquire) ||
+                    (stop_requests_ != nullptr && stop_requests_->load() > 0);
+  if (stop) machine_.handle(Event::kStop);
+  if (clear_fault_.exchange(false, std::memory_order_acq_rel)) machine_.handle(Event::kClearFault);
+  const bool start = start_.exchange(false, std::memory_order_acq_rel) || options_.autostart;
+  if (machine_.state() == State::kReady && start && motor_read == hw::HwResult::kOk) {
+    // Anchor to where the motors are, so following begins without a jump.
+    controller_.reset(motor_state_.position_rad);
+    following_since_s_ = time_s;
+    machine_.handle(Event::kStart);
+  }
+
+  input_.time_s = time_s - following_since_s_;
+  input_.motor_position_rad = motor_state_.position_rad;
+  input_.engaged = machine_.engaged();
+  const core::ControllerStatus status = controller_.update(input_, output_);
+  if (input_.engaged) {
+    switch (status) {
+      case core::ControllerStatus::kIkFailed:
+        latch(FaultKind::kIkFailed, static_cast<std::uint8_t>(output_.ik_status), tick, time_s);
+        break;
+      case core::ControllerStatus::kStepTooLarge:
+        latch(FaultKind::kStepTooLarge, 0, tick, time_s);
+        break;
+      case core::ControllerStatus::kInvalidInput:
+        latch(FaultKind::kInvalidInput, 0, tick, time_s);
+        break;
+      case core::ControllerStatus::kOk:
+      case core::ControllerStatus::kHolding:
+        break;
+    }
+  }
+
+  // Whatever the state, the controller's output is a complete command: outside following (and
+  // on any failed step) it is the last good goal, which holds the position.
+  command_.goal_position_rad = output_.motor_goal_rad;
+  command_.profile_velocity_rad_s = output_.profile_velocity_rad_s;
+  count(hardware_.motors->write(command_), motor_write_, FaultKind::kMotorWrite, tick, time_s);
+
+  for (hw::sim::SimulatedDevice* device : hardware_.simulated) device->step(options_.period_s);
+
+  if (log_ != nullptr) {
+    fill_sample(tick, time_s);
+    sample_.compute_us =
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - started)
+            .count();
+    if (options_.lossless_log) {
+      log_->push_waiting(sample_);
+    } else {
+      log_->push(sample_);
+    }
+  }
+
+  if (machine_.state() == State::kStopping) return TickAction::kStop;
+  if (machine_.state() == State::kFault && options_.stop_on_fault) return TickAction::kStop;
+  return TickAction::kContinue;
+}
+
+void TeleopTick::fill_sample(std::uint64_t tick, double time_s) noexcept {
+  sample_.tick = tick;
+  sample_.time_s = time_s;
+  sample_.state = static_cast<std::uint8_t>(machine_.state());
+  sample_.controller_status = static_cast<std::uint8_t>(output_.status);
+  sample_.ik_status = static_cast<std::uint8_t>(output_.ik_status);
+  sample_.reference_m = output_.reference_m;
+  sample_.q_target_rad = output_.q_target_rad;
+  sample_.motor_goal_rad = output_.motor_goal_rad;
+  sample_.motor_position_rad = motor_state_.position_rad;
+  sample_.q_measured_rad = controller_.transmission().joint_from_motor(motor_state_.position_rad);
+  sample_.sensor_wrench.head<3>() = ft_reading_.sensor_W.force_N;
+  sample_.sensor_wrench.tail<3>() = ft_reading_.sensor_W.torque_Nm;
+  sample_.base_p_tool_target_m = output_.base_T_tool_target.translation();
+  // A simulated plant's ground truth, for scoring only (stays NaN on real hardware).
+  if (hardware_.plant_truth != nullptr) {
+    sample_.q_true_rad = hardware_.plant_truth->q_rad;
+    sample_.base_p_tool_true_m = hardware_.plant_truth->base_p_tool_m;
+    sample_.environment_force_N = hardware_.plant_truth->environment_force_N;
+  }
+}
+
+}  // namespace teleop::app

@@ -1,0 +1,78 @@
+#pragma once
+// The reading side of ConfigVisitor: walks one YAML mapping, reads each key the visit function
+// names (type, range, finiteness), records where it came from, and reports the first problem as
+// a ConfigError located at FILE:LINE (or --set). finish() rejects the keys nobody asked for.
+
+#include <filesystem>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include <teleop/app/config_error.hpp>
+#include <teleop/app/config_visitor.hpp>
+
+namespace teleop::app::detail {
+
+struct ReadContext {
+  std::string file;                     ///< the config file as named on the command line
+  std::filesystem::path base_dir;       ///< its folder, for relative paths in the file
+  std::set<std::string> override_keys;  ///< dotted keys written (or created) by --set
+  KeyOrigins* origins{nullptr};         ///< filled with every key's origin
+};
+
+class YamlConfigReader final : public ConfigVisitor {
+ public:
+  /// map must be a mapping or null; prefix is its dotted path ("" at the root); anchor_line is
+  /// the line reported for keys missing from it.
+  YamlConfigReader(const ReadContext& context, YAML::Node map, std::string prefix, int anchor_line);
+
+  /// Reads one mapping: first rejects the keys body does not name (so a misspelt key is
+  /// reported before the defaults it leaves missing), then reads the keys body names.
+  static void read_mapping(const ReadContext& context, const YAML::Node& map,
+                           const std::string& prefix, int anchor_line,
+                           const std::function<void(ConfigVisitor&)>& body);
+
+  void number(std::string_view key, double& value, const Field& field) override;
+  void integer(std::string_view key, int& value, const Field& field) override;
+  void boolean(std::string_view key, bool& value, const Field& field) override;
+  void text(std::string_view key, std::string& value, const Field& field) override;
+  void choice(std::string_view key, std::size_t& index, std::span<const char* const> names,
+              const Field& field) override;
+  void numbers(std::string_view key, std::span<double> values, const Field& field) override;
+  void integers(std::string_view key, std::span<int> values, const Field& field) override;
+  void section(std::string_view key, const std::function<void(ConfigVisitor&)>& body,
+               const Field& field) override;
+  void list(std::string_view key, std::size_t& count,
+            const std::function<void(std::size_t, ConfigVisitor&)>& item,
+            const Field& field) override;
+
+ private:
+  /// The node of key (consumed), or an undefined node when absent (then required is checked).
+  [[nodiscard]] YAML::Node take(std::string_view key, const Field& field, int* key_line = nullptr);
+  /// Throws ConfigError for the first key of the mapping that is not in known.
+  void reject_unknown(const std::vector<std::string>& known) const;
+  [[nodiscard]] std::string full(std::string_view key) const;
+  [[nodiscard]] int line_of(const YAML::Node& node) const;
+  [[nodiscard]] std::string origin(const std::string& full_key, int line) const;
+  [[noreturn]] void fail(const std::string& full_key, const YAML::Node& node,
+                         std::string_view reason) const;
+  [[nodiscard]] double read_number(const std::string& full_key, const YAML::Node& node,
+                                   const Field& field) const;
+  [[nodiscard]] long long read_integer(const std::string& full_key, const YAML::Node& node,
+                                       const Field& field) const;
+  void check_range(const std::string& full_key, const YAML::Node& node, double value,
+                   const Field& field) const;
+
+  const ReadContext& context_;
+  YAML::Node map_;
+  std::string prefix_;
+  int anchor_line_;
+  int last_key_line_;  // line of the key take() found last (or the anchor when absent)
+};
+
+/// A node's value as it should appear after "got": the scalar, "null", or flow-style YAML.
+[[nodiscard]] std::string describe(const YAML::Node& node);
+
+}  // namespace teleop::app::detail

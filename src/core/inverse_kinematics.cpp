@@ -1,0 +1,203 @@
+// Analytic IK of the dental manipulator (dental paper Eq. 4–6, design.md §5): the wrist centre
+// from the tool pose, θ1 (two shoulder branches), θ3 (two elbow roots), θ2, then θ4–θ6 from
+// R36 = R03ᵀ·R06 (two wrist branches). Every candidate is checked by the forward kinematics.
+#include <algorithm>
+#include <cmath>
+
+#include <teleop/core/closed_form.hpp>
+#include <teleop/core/ik_tolerances.hpp>
+#include <teleop/core/inverse_kinematics.hpp>
+
+#include "ik_candidates.hpp"
+
+namespace teleop::core {
+namespace detail {
+namespace {
+
+bool valid_target(const Eigen::Isometry3d& t) noexcept {
+  if (!t.matrix().allFinite()) return false;
+  const Eigen::Matrix3d r = t.linear();
+  const double off = (r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  return off <= kIkOrthonormalityTolerance && r.determinant() > 0.0;
+}
+
+/// Rotation error between two rotations: sin of the angle between them (accurate near zero,
+/// where the candidates are judged), or 1 + (1 − cos) beyond 90°, so it grows with the angle.
+double rotation_error(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) noexcept {
+  const Eigen::Matrix3d d = a.transpose() * b;
+  const Eigen::Vector3d v{d(2, 1) - d(1, 2), d(0, 2) - d(2, 0), d(1, 0) - d(0, 1)};
+  const double cos_angle = 0.5 * (d.trace() - 1.0);
+  return cos_angle > 0.0 ? 0.5 * v.norm() : 2.0 - cos_angle;
+}
+
+struct WristBranches {
+  std::array<Eigen::Vector3d, 2> theta{};  // θ4, θ5, θ6
+  int count{0};
+};
+
+/// ZYZ angles of R36 = Rz(θ4)·Ry(θ5)·Rz(θ6); at θ5 ≈ 0 (or π) only θ4 ± θ6 is defined, and θ4
+/// is kept at the current value so the wrist does not spin or flip.
+WristBranches wrist_angles(const Eigen::Matrix3d& r, double theta4_hint) noexcept {
+  WristBranches w;
+  const double s5 = std::sqrt(r(0, 2) * r(0, 2) + r(1, 2) * r(1, 2));
+  const double c5 = r(2, 2);
+  if (s5 > kIkWristSingularity) {
+    const double t4 = std::atan2(r(1, 2), r(0, 2));
+    const double t5 = std::atan2(s5, c5);
+    const double t6 = std::atan2(r(2, 1), -r(2, 0));
+    w.theta[0] = {t4, t5, t6};
+    w.theta[1] = {wrap_angle(t4 + M_PI), -t5, wrap_angle(t6 + M_PI)};
+    w.count = 2;
+  } else if (c5 > 0.0) {  // R36 = Rz(θ4 + θ6)
+    w.theta[0] = {theta4_hint, 0.0, wrap_angle(std::atan2(r(1, 0), r(0, 0)) - theta4_hint)};
+    w.count = 1;
+  } else {  // R36 = Rz(θ4)·Ry(π)·Rz(θ6): only θ4 − θ6 is defined
+    w.theta[0] = {theta4_hint, M_PI, wrap_angle(theta4_hint - std::atan2(-r(1, 0), -r(0, 0)))};
+    w.count = 1;
+  }
+  return w;
+}
+
+}  // namespace
+
+bool unwrap_into_limits(const JointLimits& limits, double current, double& q) noexcept {
+  double v = current + wrap_angle(q - current);
+  if (v > limits.upper_rad) v -= 2.0 * M_PI;
+  if (v < limits.lower_rad) v += 2.0 * M_PI;  // at most one of the two shifts can help
+  if (v > limits.upper_rad || v < limits.lower_rad) return false;
+  q = v;
+  return true;
+}
+
+double wrap_angle(double a) noexcept {
+  // Nearly every input is within one turn: two compares, no library call (remainder is slow).
+  if (a > M_PI) {
+    a -= 2.0 * M_PI;
+  } else if (a <= -M_PI) {
+    a += 2.0 * M_PI;
+  }
+  if (a > M_PI || a <= -M_PI) {  // further out (or NaN): the general form
+    a -= 2.0 * M_PI * std::floor((a + M_PI) / (2.0 * M_PI));
+    if (a <= -M_PI) a += 2.0 * M_PI;
+  }
+  return a;
+}
+
+IkStatus solve_candidates(const Kinematics& kinematics, const Eigen::Isometry3d& base_T_tool,
+                          const JointVector& q_hint, IkSolutions& out, CandidateErrors& errors,
+                          const JointVector* within_limits_of) noexcept {
+  out.count = 0;
+  if (!valid_target(base_T_tool)) return IkStatus::kInvalidTarget;
+  const KinematicModel& m = kinematics.model();
+  const JointVector hint =
+      q_hint.allFinite() ? closed_form::model_angles(m, q_hint) : JointVector(JointVector::Zero());
+
+  // Wrist centre: the tool's fixed offset from O6 removed.
+  const Eigen::Matrix3d base_R_wrist = base_T_tool.linear() * m.wrist_T_tool.linear().transpose();
+  const Eigen::Vector3d p = base_T_tool.translation() - base_R_wrist * m.wrist_T_tool.translation();
+  const double radial = std::sqrt(p.x() * p.x() + p.y() * p.y());
+  const double z = p.z() - m.l0_m;
+
+  // Elbow: 2·l3·l4·c3 + 2·l2·l4·s3 = r², i.e. A·cos(θ3 − φ) = r².
+  const double r2 = radial * radial + z * z - m.l2_m * m.l2_m - m.l3_m * m.l3_m - m.l4_m * m.l4_m;
+  const double l23 = std::sqrt(m.l2_m * m.l2_m + m.l3_m * m.l3_m);  // joint 2 to joint 3
+  const double amplitude = 2.0 * m.l4_m * l23;
+  const double k = r2 / amplitude;
+  if (!(std::abs(k) <= 1.0 + kIkReachTolerance)) return IkStatus::kUnreachable;
+  const double kc = std::clamp(k, -1.0, 1.0);
+  const double phi = std::atan2(m.l2_m, m.l3_m);
+  const double sin_delta = std::sqrt((1.0 - kc) * (1.0 + kc));
+  const double delta = std::atan2(sin_delta, kc);
+  const std::array<double, 2> theta3{wrap_angle(phi + delta), wrap_angle(phi - delta)};
+  // cos, sin of φ ± δ by the sum formulas: the lever (a, b) of joint 3 in the arm plane.
+  const double c_phi = m.l3_m / l23, s_phi = m.l2_m / l23;
+  const std::array<double, 2> lever_a{m.l3_m + m.l4_m * (c_phi * kc - s_phi * sin_delta),
+                                      m.l3_m + m.l4_m * (c_phi * kc + s_phi * sin_delta)};
+  const std::array<double, 2> lever_b{m.l2_m + m.l4_m * (s_phi * kc + c_phi * sin_delta),
+                                      m.l2_m + m.l4_m * (s_phi * kc - c_phi * sin_delta)};
+
+  // Shoulder: θ1 or θ1 + π (the arm reaches back over the base, ρ < 0).
+  const bool on_axis = !(radial > kIkShoulderSingularity_m);
+  const double theta1 = on_axis ? hint[0] : std::atan2(p.y(), p.x());
+  const double c1 = on_axis ? std::cos(theta1) : p.x() / radial;
+  const double s1 = on_axis ? std::sin(theta1) : p.y() / radial;
+  const std::array<double, 2> shoulder{theta1, wrap_angle(theta1 + M_PI)};
+  const std::array<double, 2> rho{radial, -radial};
+  const std::array<double, 2> sign{1.0, -1.0};
+  const Eigen::Matrix3d target_R = base_T_tool.linear();
+  bool rejected_by_limits = false;
+  // θ2 = atan2(z', ρ) − atan2(b, a): the lever's angle depends on the elbow root only.
+  const std::array<double, 2> beta{std::atan2(lever_b[0], lever_a[0]),
+                                   std::atan2(lever_b[1], lever_a[1])};
+
+  for (std::size_t s = 0; s < 2; ++s) {
+    const double alpha = std::atan2(z, rho[s]);
+    for (std::size_t e = 0; e < 2; ++e) {
+      const double t3 = theta3[e];
+      const double t2 = wrap_angle(alpha - beta[e]);
+      const double s23 = std::sin(t2 + t3), c23 = std::cos(t2 + t3);
+      const Eigen::Matrix3d r36 =
+          closed_form::base_R_3(sign[s] * s1, sign[s] * c1, s23, c23).transpose() * base_R_wrist;
+      const WristBranches wrist = wrist_angles(r36, hint[3]);
+      // The FK check: q's joints 1–3 are the same for both wrist branches, so the arm part of
+      // FK(q) is evaluated once for them.
+      JointVector theta;
+      theta << shoulder[s], t2, t3, 0.0, 0.0, 0.0;
+      JointVector q = closed_form::urdf_angles(m, theta);
+      bool arm_inside = true;
+      for (int j = 0; j < 3; ++j) {
+        q[j] = wrap_angle(q[j]);
+        if (within_limits_of != nullptr) {
+          arm_inside = arm_inside && unwrap_into_limits(m.limits[static_cast<std::size_t>(j)],
+                                                        (*within_limits_of)[j], q[j]);
+        }
+      }
+      if (!arm_inside) {  // the selection's rejection, before any FK is spent on it
+        rejected_by_limits = true;
+        continue;
+      }
+      const JointVector theta_q = closed_form::model_angles(m, q);
+      const closed_form::ArmPose arm = closed_form::arm_pose(m, theta_q[0], theta_q[1], theta_q[2]);
+      for (int w = 0; w < wrist.count; ++w) {
+        theta.tail<3>() = wrist.theta[static_cast<std::size_t>(w)];
+        q.tail<3>() = closed_form::urdf_angles(m, theta).tail<3>();
+        bool wrist_inside = true;
+        for (int j = 3; j < kJointCount; ++j) {
+          q[j] = wrap_angle(q[j]);
+          if (within_limits_of != nullptr) {
+            wrist_inside = wrist_inside && unwrap_into_limits(m.limits[static_cast<std::size_t>(j)],
+                                                              (*within_limits_of)[j], q[j]);
+          }
+        }
+        if (!wrist_inside) {
+          rejected_by_limits = true;
+          continue;
+        }
+        const Eigen::Isometry3d fk =
+            closed_form::tool_pose(arm, closed_form::model_angles(m, q), m.wrist_T_tool);
+        const double e_p = (fk.translation() - base_T_tool.translation()).norm();
+        const double e_r = rotation_error(fk.linear(), target_R);
+        if (!(e_p <= kIkFkCheckPosition_m && e_r <= kIkFkCheckRotation_rad)) continue;
+        const auto n = static_cast<std::size_t>(out.count++);
+        out.q[n] = q;
+        errors.position_m[n] = e_p;
+        errors.rotation_rad[n] = e_r;
+      }
+    }
+  }
+  if (out.count > 0) return IkStatus::kOk;
+  return rejected_by_limits ? IkStatus::kOutsideLimits : IkStatus::kUnreachable;
+}
+
+}  // namespace detail
+
+InverseKinematics::InverseKinematics(const KinematicModel& model, const IkSelectionWeights& weights)
+    : kinematics_(model), weights_(weights) {}
+
+IkStatus InverseKinematics::solve_all(const Eigen::Isometry3d& base_T_tool,
+                                      const JointVector& q_hint, IkSolutions& out) const noexcept {
+  detail::CandidateErrors errors;
+  return detail::solve_candidates(kinematics_, base_T_tool, q_hint, out, errors, nullptr);
+}
+
+}  // namespace teleop::core

@@ -1,0 +1,65 @@
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <teleop/hw/sim/servo_model.hpp>
+
+namespace teleop::hw::sim {
+
+ServoModel::ServoModel(const ServoParams& params) noexcept
+    : params_(params),
+      tick_rad_(2.0 * std::numbers::pi / params.ticks_per_turn),
+      speed_limit_rad_s_(params.max_velocity_rad_s) {}
+
+double ServoModel::quantise(double angle_rad) const noexcept {
+  return std::round(angle_rad / tick_rad_) * tick_rad_;
+}
+
+void ServoModel::reset(double position_rad) noexcept {
+  // A servo at rest sits on a whole tick: the one its position loop holds.
+  position_rad_ = quantise(position_rad);
+  velocity_rad_s_ = 0.0;
+  goal_rad_ = quantise(position_rad);
+}
+
+void ServoModel::command(double goal_rad, double profile_velocity_rad_s) noexcept {
+  if (!std::isfinite(goal_rad)) return;  // a driver would refuse to send it
+  goal_rad_ = quantise(goal_rad);
+  const bool highest =
+      !(profile_velocity_rad_s > 0.0) || profile_velocity_rad_s > params_.max_velocity_rad_s;
+  speed_limit_rad_s_ = highest ? params_.max_velocity_rad_s : profile_velocity_rad_s;
+}
+
+double ServoModel::reported_position_rad() const noexcept {
+  return quantise(position_rad_);
+}
+
+void ServoModel::step(double dt_s) noexcept {
+  if (!(dt_s > 0.0)) return;
+  const double accel =
+      params_.profile_acceleration_rad_s2 > 0.0
+          ? std::min(params_.profile_acceleration_rad_s2, params_.max_acceleration_rad_s2)
+          : params_.max_acceleration_rad_s2;
+  const double error = goal_rad_ - position_rad_;
+  // The exact first-order step, so a time constant shorter than the tick does not overshoot.
+  const double lag = params_.time_constant_s > 0.0
+                         ? (1.0 - std::exp(-dt_s / params_.time_constant_s)) / dt_s
+                         : 1.0 / dt_s;
+  double v = error * lag;
+  // Brake in time: the highest speed from which steps of accel·dt still stop at the goal,
+  // v·(v/a + dt)/2 ≤ |error| (the discrete form of v² ≤ 2·a·|error|).
+  const double a_dt = accel * dt_s;
+  const double v_brake = 0.5 * (std::sqrt(a_dt * a_dt + 8.0 * accel * std::abs(error)) - a_dt);
+  v = std::clamp(v, -std::min(speed_limit_rad_s_, v_brake), std::min(speed_limit_rad_s_, v_brake));
+  const double dv = accel * dt_s;
+  velocity_rad_s_ = std::clamp(v, velocity_rad_s_ - dv, velocity_rad_s_ + dv);
+  const double next = position_rad_ + velocity_rad_s_ * dt_s;
+  if ((next - goal_rad_) * error > 0.0 && velocity_rad_s_ * error > 0.0) {
+    // The last braking step lands on the goal (rounding would otherwise carry it past).
+    position_rad_ = goal_rad_;
+    return;
+  }
+  position_rad_ = next;
+}
+
+}  // namespace teleop::hw::sim

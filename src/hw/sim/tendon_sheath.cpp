@@ -1,0 +1,70 @@
+#include <algorithm>
+#include <cmath>
+
+#include <teleop/hw/sim/tendon_sheath.hpp>
+
+namespace teleop::hw::sim {
+
+namespace {
+constexpr double kSeriesBelow = 1e-6;  // below this x the factors use their series (no 0/0)
+}
+
+double capstan_stretch_factor(double mu_phi) noexcept {
+  if (std::abs(mu_phi) < kSeriesBelow) return 1.0 + 0.5 * mu_phi;
+  return std::expm1(mu_phi) / mu_phi;
+}
+
+double capstan_reversal_factor(double mu_phi) noexcept {
+  if (std::abs(mu_phi) < kSeriesBelow) return mu_phi;
+  // 2·cosh x − 2 = 4·sinh²(x/2), without the cancellation at small x.
+  const double s = std::sinh(0.5 * mu_phi);
+  return 4.0 * s * s / mu_phi;
+}
+
+TendonSheathJoint::TendonSheathJoint(const TendonSheathParams& params) noexcept
+    : params_(params),
+      bend_angle_rad_(params.reference_bend_angle_rad),
+      backlash_rad_(params.backlash_rad),
+      stiffness_(params.stiffness_Nm_per_rad) {}
+
+void TendonSheathJoint::set_bend_angle(double bend_angle_rad) noexcept {
+  bend_angle_rad_ = bend_angle_rad;
+  const double mu = params_.friction_coefficient;
+  const double x_ref = mu * params_.reference_bend_angle_rad;
+  const double x = mu * bend_angle_rad;
+  const double s = std::clamp(params_.friction_backlash_share, 0.0, 1.0);
+  const double h_ref = capstan_reversal_factor(x_ref);
+  // With no friction at the reference there is no friction part to scale: b stays as measured.
+  const double friction_scale = h_ref > 0.0 ? capstan_reversal_factor(x) / h_ref : 1.0;
+  backlash_rad_ = params_.backlash_rad * ((1.0 - s) + s * friction_scale);
+  stiffness_ =
+      params_.stiffness_Nm_per_rad * capstan_stretch_factor(x_ref) / capstan_stretch_factor(x);
+}
+
+void TendonSheathJoint::reset(double input_rad) noexcept {
+  // The slope acts on displacements from here, so a joint at rest reads its own angle.
+  anchor_rad_ = input_rad;
+  y_ = input_rad;
+}
+
+double TendonSheathJoint::drive(double input_rad) noexcept {
+  // The backlash operator of Do et al.: the far end holds until the input has crossed the gap,
+  // then follows with slope c on the side being pulled.
+  const double half = 0.5 * backlash_rad_;
+  const double c = params_.slope;
+  const double du = input_rad - anchor_rad_;
+  y_ = anchor_rad_ + std::clamp(y_ - anchor_rad_, c * (du - half), c * (du + half));
+  return y_;
+}
+
+double TendonSheathJoint::loaded_edge_rad(double load_sign) const noexcept {
+  const double half = 0.5 * params_.deadband_rad;
+  return load_sign > 0.0 ? y_ + half : (load_sign < 0.0 ? y_ - half : y_);
+}
+
+double TendonSheathJoint::unloaded_output_rad(double q_previous_rad) const noexcept {
+  const double half = 0.5 * params_.deadband_rad;
+  return std::clamp(q_previous_rad, y_ - half, y_ + half);
+}
+
+}  // namespace teleop::hw::sim

@@ -1,0 +1,109 @@
+// The daemon's state machine: every (state, event) pair against the documented table.
+
+#include <array>
+#include <map>
+#include <utility>
+
+#include <gtest/gtest.h>
+
+#include <teleop/app/state_machine.hpp>
+
+namespace teleop::app {
+namespace {
+
+constexpr std::array kStates{State::kInit, State::kReady, State::kFollowing, State::kFault,
+                             State::kStopping};
+constexpr std::array kEvents{Event::kHardwareReady, Event::kStart,      Event::kHold,
+                             Event::kFault,         Event::kClearFault, Event::kStop};
+
+// Drives a fresh machine into state s through allowed events.
+StateMachine machine_in(State s) {
+  StateMachine m;
+  switch (s) {
+    case State::kInit:
+      break;
+    case State::kReady:
+      m.handle(Event::kHardwareReady);
+      break;
+    case State::kFollowing:
+      m.handle(Event::kHardwareReady);
+      m.handle(Event::kStart);
+      break;
+    case State::kFault:
+      m.handle(Event::kHardwareReady);
+      m.handle(Event::kFault);
+      break;
+    case State::kStopping:
+      m.handle(Event::kStop);
+      break;
+  }
+  EXPECT_EQ(m.state(), s);
+  return m;
+}
+
+TEST(StateMachine, StartsInInit) {
+  const StateMachine m;
+  EXPECT_EQ(m.state(), State::kInit);
+  EXPECT_FALSE(m.engaged());
+}
+
+TEST(StateMachine, EveryTransitionMatchesTheTable) {
+  const std::map<std::pair<State, Event>, State> allowed{
+      {{State::kInit, Event::kHardwareReady}, State::kReady},
+      {{State::kInit, Event::kStop}, State::kStopping},
+      {{State::kReady, Event::kStart}, State::kFollowing},
+      {{State::kReady, Event::kFault}, State::kFault},
+      {{State::kReady, Event::kStop}, State::kStopping},
+      {{State::kFollowing, Event::kHold}, State::kReady},
+      {{State::kFollowing, Event::kFault}, State::kFault},
+      {{State::kFollowing, Event::kStop}, State::kStopping},
+      {{State::kFault, Event::kClearFault}, State::kReady},
+      {{State::kFault, Event::kStop}, State::kStopping},
+  };
+  for (const State s : kStates) {
+    for (const Event e : kEvents) {
+      StateMachine m = machine_in(s);
+      const auto it = allowed.find({s, e});
+      const bool accepted = m.handle(e);
+      SCOPED_TRACE(std::string(to_string(s)) + " + " + to_string(e));
+      if (it == allowed.end()) {
+        EXPECT_FALSE(accepted);
+        EXPECT_EQ(m.state(), s);
+      } else {
+        EXPECT_TRUE(accepted);
+        EXPECT_EQ(m.state(), it->second);
+      }
+    }
+  }
+}
+
+TEST(StateMachine, FaultIsLatchedUntilCleared) {
+  StateMachine m = machine_in(State::kFollowing);
+  EXPECT_TRUE(m.engaged());
+  EXPECT_TRUE(m.handle(Event::kFault));
+  EXPECT_FALSE(m.engaged());
+  // Nothing but clear_fault (or stop) leaves the fault, however often start is asked.
+  EXPECT_FALSE(m.handle(Event::kStart));
+  EXPECT_FALSE(m.handle(Event::kHold));
+  EXPECT_FALSE(m.handle(Event::kFault));
+  EXPECT_EQ(m.state(), State::kFault);
+  EXPECT_TRUE(m.handle(Event::kClearFault));
+  EXPECT_EQ(m.state(), State::kReady);
+  EXPECT_TRUE(m.handle(Event::kStart));
+  EXPECT_TRUE(m.engaged());
+}
+
+TEST(StateMachine, StoppingIsFinal) {
+  StateMachine m = machine_in(State::kStopping);
+  for (const Event e : kEvents) EXPECT_FALSE(m.handle(e));
+  EXPECT_EQ(m.state(), State::kStopping);
+}
+
+TEST(StateMachine, NamesAreDistinct) {
+  EXPECT_STREQ(to_string(State::kFollowing), "following");
+  EXPECT_STREQ(to_string(State::kFault), "fault");
+  EXPECT_STREQ(to_string(Event::kClearFault), "clear_fault");
+}
+
+}  // namespace
+}  // namespace teleop::app

@@ -1,0 +1,46 @@
+#pragma once
+// Runs the built teleopd as a user would: its own process, stdout and stderr captured.
+
+#include <string>
+#include <vector>
+
+namespace teleop::e2e {
+
+struct RunResult {
+  int exit_code{-1};  ///< the process's exit status; 128 + signal when killed
+  std::string out;    ///< stdout
+  std::string err;    ///< stderr
+  bool timed_out{false};
+};
+
+/// <TELEOP_BINARY_DIR>/teleopd
+std::string teleopd_path();
+
+/// A started teleopd; wait() collects it.
+class Process {
+ public:
+  explicit Process(const std::vector<std::string>& args);
+  ~Process();  ///< kills and reaps the child if still running
+  Process(const Process&) = delete;
+  Process& operator=(const Process&) = delete;
+
+  void signal(int signo) const;
+  /// Waits up to timeout_s; a child still running then is killed (timed_out = true).
+  RunResult wait(double timeout_s);
+
+ private:
+  int pid_{-1};
+  std::string dir_;
+  std::string out_path_;
+  std::string err_path_;
+  bool reaped_{false};
+};
+
+/// Runs teleopd with args to its end (at most timeout_s).
+RunResult run_teleopd(const std::vector<std::string>& args, double timeout_s = 60.0);
+
+std::string read_file(const std::string& path);
+/// A fresh folder for one test's files (the caller removes it).
+std::string make_temp_dir();
+
+}  // namespace teleop::e2e

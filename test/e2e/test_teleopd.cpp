@@ -1,0 +1,213 @@
+// End to end: the built teleopd, run as a user would, on the shipped simulated config.
+// Each run is short: simulated-time runs take a fraction of a second, real-time ones ≤ 1 s.
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <signal.h>
+#include <sstream>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "mini_json.hpp"
+#include "run_teleopd.hpp"
+
+namespace teleop::e2e {
+namespace {
+
+const std::string kSimConfig = std::string(TELEOP_SOURCE_DIR) + "/config/sim.yaml";
+const std::string kBenchConfig = std::string(TELEOP_SOURCE_DIR) + "/config/bench.yaml";
+
+// "FILE:LINE" of the first line of FILE containing text.
+std::string where(const std::string& path, const std::string& text) {
+  std::istringstream in(read_file(path));
+  int n = 1;
+  for (std::string line; std::getline(in, line); ++n) {
+    if (line.find(text) != std::string::npos) return path + ":" + std::to_string(n);
+  }
+  return path + ":?";
+}
+
+class Teleopd : public ::testing::Test {
+ protected:
+  void SetUp() override { dir_ = make_temp_dir(); }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::string file(const std::string& name) const { return dir_ + "/" + name; }
+  Json summary() const { return parse_json(read_file(file("s.json"))); }
+  static std::size_t count_lines(const std::string& text) {
+    return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+  }
+  std::string dir_;
+};
+
+TEST_F(Teleopd, FastRunHasDurationTimesRateTicks) {
+  const RunResult r = run_teleopd(
+      {"--config", kSimConfig, "--duration", "3", "--fast", "--summary-json", file("s.json")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Json s = summary();
+  EXPECT_EQ(s["ticks"].number, 3000.0);
+  EXPECT_EQ(s["rate_hz"].number, 1000.0);
+  EXPECT_EQ(s["duration_s"].number, 3.0);
+  EXPECT_EQ(s["state"].text, "following");
+  EXPECT_TRUE(s["faults"].items.empty());
+  EXPECT_EQ(s["overruns"].number, 0.0);
+  EXPECT_TRUE(s["wakeup_latency_us"].is_null());  // no wake-ups under --fast
+  for (const char* q : {"p50", "p99", "p999", "max"}) {
+    EXPECT_GT(s["tick_compute_us"][q].number, 0.0) << q;
+  }
+  EXPECT_TRUE(s["log"].has("samples_written"));
+  EXPECT_EQ(s["log"]["samples_dropped"].number, 0.0);
+  EXPECT_NE(r.out.find("3000 ticks"), std::string::npos) << r.out;  // the text summary
+}
+
+TEST_F(Teleopd, SetOverrideChangesTheRun) {
+  const RunResult r = run_teleopd({"--config", kSimConfig, "--duration", "1", "--fast", "--set",
+                                   "loop.rate_hz=2000", "--summary-json", file("s.json")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(summary()["ticks"].number, 2000.0);
+  EXPECT_EQ(summary()["rate_hz"].number, 2000.0);
+}
+
+TEST_F(Teleopd, CheckConfigPrintsEveryKeyAndReadsBack) {
+  const RunResult r =
+      run_teleopd({"--config", kSimConfig, "--check-config", "--set", "loop.rate_hz=2500"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("rate_hz: 2500  # Hz"), std::string::npos) << r.out;   // the override
+  EXPECT_NE(r.out.find("max_consecutive_hw_errors: 10"), std::string::npos);  // a default
+  EXPECT_NE(r.out.find("driver: sim"), std::string::npos);
+  // The printed config is itself a valid config that prints the same.
+  std::ofstream(file("printed.yaml")) << r.out;
+  const RunResult again = run_teleopd({"--config", file("printed.yaml"), "--check-config"});
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(again.out.substr(again.out.find('\n')), r.out.substr(r.out.find('\n')));
+}
+
+TEST_F(Teleopd, LogHasAHeaderAndOneRowPerTick) {
+  const RunResult r = run_teleopd({"--config", kSimConfig, "--duration", "0.5", "--fast", "--log",
+                                   file("run.csv"), "--summary-json", file("s.json")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string csv = read_file(file("run.csv"));
+  EXPECT_EQ(count_lines(csv), 501u);
+  EXPECT_EQ(csv.rfind("tick,time_s,state,", 0), 0u);
+  EXPECT_EQ(summary()["log"]["samples_written"].number, 500.0);
+}
+
+TEST_F(Teleopd, FastRunLogsEveryTickEvenWhenTheLoopOutrunsTheWriter) {
+  // 60 simulated seconds take a fraction of a second: far faster than rows can be written.
+  const RunResult r = run_teleopd({"--config", kSimConfig, "--duration", "60", "--fast", "--log",
+                                   file("run.csv"), "--summary-json", file("s.json")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(count_lines(read_file(file("run.csv"))), 60001u);
+  EXPECT_EQ(summary()["log"]["samples_written"].number, 60000.0);
+  EXPECT_EQ(summary()["log"]["samples_dropped"].number, 0.0);
+}
+
+TEST_F(Teleopd, FastRunIsBitIdenticalToARealTimeRun) {
+  const std::vector<std::string> common{"--config", kSimConfig, "--duration",
+                                        "0.3",      "--set",    "loop.realtime=off"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> a = common;
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  };
+  ASSERT_EQ(run_teleopd(with({"--fast", "--log", file("fast.csv")})).exit_code, 0);
+  ASSERT_EQ(run_teleopd(with({"--log", file("real.csv")})).exit_code, 0);
+  // Every column but the last (compute_us, a timing) must match.
+  auto strip_timing = [](const std::string& csv) {
+    std::string out;
+    std::istringstream in(csv);
+    for (std::string line; std::getline(in, line);) out += line.substr(0, line.rfind(',')) + '\n';
+    return out;
+  };
+  const std::string fast = strip_timing(read_file(file("fast.csv")));
+  EXPECT_EQ(count_lines(fast), 301u);
+  EXPECT_EQ(fast, strip_timing(read_file(file("real.csv"))));
+}
+
+TEST_F(Teleopd, FaultUnderFastEndsTheRunWithExit4) {
+  const RunResult r =
+      run_teleopd({"--config", kSimConfig, "--duration", "5", "--fast", "--set",
+                   "controller.max_joint_step_rad=1e-9", "--summary-json", file("s.json")});
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  const Json s = summary();
+  EXPECT_EQ(s["state"].text, "fault");
+  ASSERT_EQ(s["faults"].items.size(), 1u);
+  EXPECT_EQ(s["faults"].items[0].text.rfind("step_too_large at tick ", 0), 0u)
+      << s["faults"].items[0].text;
+  EXPECT_LT(s["ticks"].number, 5000.0);
+}
+
+TEST_F(Teleopd, SigtermEndsARealTimeRunWithASummary) {
+  Process p({"--config", kSimConfig, "--duration", "0", "--set", "loop.realtime=off",
+             "--summary-json", file("s.json"), "--log", file("run.csv")});
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));  // let it start ticking
+  p.signal(SIGTERM);
+  const RunResult r = p.wait(10.0);
+  ASSERT_FALSE(r.timed_out);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const Json s = summary();
+  EXPECT_EQ(s["state"].text, "stopping");
+  EXPECT_GT(s["ticks"].number, 0.0);
+  EXPECT_FALSE(s["wakeup_latency_us"].is_null());
+  // The log was flushed: every tick is in it.
+  EXPECT_EQ(count_lines(read_file(file("run.csv"))),
+            static_cast<std::size_t>(s["ticks"].number) + 1);
+}
+
+struct BadRun {
+  std::vector<std::string> args;
+  std::string message;  ///< what stderr must contain (the key it names)
+};
+
+TEST_F(Teleopd, ConfigAndUsageErrorsExitWith2AndOneLine) {
+  std::ofstream(file("unknown.yaml")) << "robot:\n  urdf: x.urdf\n  colour: red\n";
+  const std::vector<BadRun> cases{
+      {{"--config", file("unknown.yaml"), "--check-config"},
+       file("unknown.yaml") + ":3: robot.colour: unknown key (got red)"},
+      {{"--config", file("absent.yaml")}, file("absent.yaml") + ": --config: cannot open"},
+      {{"--config", kSimConfig, "--set", "loop.rate_hz=0"},
+       "--set: loop.rate_hz: must be at least 1 (got 0)"},
+      {{"--config", kSimConfig, "--set", "loop.rat_hz=5"}, "--set: loop.rat_hz: unknown key"},
+      {{"--config", kSimConfig, "--set", "robot.urdf=/nonexistent.urdf", "--check-config"},
+       "--set: robot.urdf: "},
+      {{"--config", kBenchConfig, "--fast", "--duration", "1"},
+       where(kBenchConfig, "driver: dynamixel") +
+           ": hardware.motors.driver: --fast needs simulated hardware (got dynamixel)"},
+      {{"--duration", "1"}, "--config is required"},
+      {{"--config", kSimConfig, "--duration", "-1"}, "--duration: must be a finite number"},
+      {{"--config", kSimConfig, "--no-such-flag"}, "--no-such-flag"},
+  };
+  for (const BadRun& c : cases) {
+    const RunResult r = run_teleopd(c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.message << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << "stderr: " << r.err;
+  }
+  // A config error is exactly one line.
+  EXPECT_EQ(count_lines(run_teleopd(cases[0].args).err), 1u);
+}
+
+TEST_F(Teleopd, BenchConfigValidatesButItsDriversAreNotBuiltYet) {
+  const RunResult check = run_teleopd({"--config", kBenchConfig, "--check-config"});
+  EXPECT_EQ(check.exit_code, 0) << check.err;
+  EXPECT_NE(check.out.find("driver: dynamixel"), std::string::npos);
+  const RunResult run = run_teleopd({"--config", kBenchConfig, "--duration", "0.1"});
+  EXPECT_EQ(run.exit_code, 3) << run.err;
+  EXPECT_NE(run.err.find("dynamixel driver is not built yet"), std::string::npos) << run.err;
+}
+
+TEST_F(Teleopd, HelpAndVersion) {
+  const RunResult help = run_teleopd({"--help"});
+  EXPECT_EQ(help.exit_code, 0);
+  for (const char* flag : {"--config", "--duration", "--fast", "--set", "--summary-json", "--log",
+                           "--check-config", "--version"}) {
+    EXPECT_NE(help.out.find(flag), std::string::npos) << flag;
+  }
+  const RunResult version = run_teleopd({"--version"});
+  EXPECT_EQ(version.exit_code, 0);
+  EXPECT_EQ(version.out.rfind("teleopd ", 0), 0u) << version.out;
+}
+
+}  // namespace
+}  // namespace teleop::e2e
