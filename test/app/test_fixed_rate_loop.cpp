@@ -5,7 +5,6 @@
 #include <cstdlib>
 #include <iostream>
 #include <limits>
-#include <new>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -15,33 +14,7 @@
 
 #include <teleop/app/fixed_rate_loop.hpp>
 
-// Allocation probe for this test binary: counts operator new calls made on a thread that has
-// armed it (the loop thread, from inside on_tick). Other threads and tests are unaffected.
-namespace {
-std::atomic<std::uint64_t> g_loop_allocations{0};
-thread_local bool t_count_allocations = false;
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (t_count_allocations) g_loop_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) {
-  return operator new(size);
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
+#include "../support/allocation_probe.hpp"
 
 namespace teleop::app {
 namespace {
@@ -54,7 +27,8 @@ class RecordingHandler : public TickHandler {
     times.reserve(capacity);
   }
   TickAction on_tick(std::uint64_t tick, double time_s) noexcept override {
-    t_count_allocations = arm_allocation_probe;  // from now on every loop-thread new is counted
+    test::t_allocation_probe_armed =
+        arm_allocation_probe;  // from now on every loop-thread new is counted
     calls.fetch_add(1, std::memory_order_relaxed);
     if (ticks.size() < ticks.capacity()) {
       ticks.push_back(tick);
@@ -168,7 +142,7 @@ TEST(FixedRateLoop, LateTickIsAnOverrunAndPhaseIsKept) {
 
 TEST(FixedRateLoop, LoopThreadDoesNotAllocate) {
   for (const bool simulated_time : {false, true}) {
-    g_loop_allocations = 0;
+    test::g_armed_allocations = 0;
     LoopOptions options;
     options.rate_hz = 2000.0;
     options.simulated_time = simulated_time;
@@ -181,7 +155,7 @@ TEST(FixedRateLoop, LoopThreadDoesNotAllocate) {
     loop.start(handler);
     loop.join();
     EXPECT_EQ(loop.stats().ticks, 200U);
-    EXPECT_EQ(g_loop_allocations.load(), 0U) << "simulated_time " << simulated_time;
+    EXPECT_EQ(test::g_armed_allocations.load(), 0U) << "simulated_time " << simulated_time;
   }
 }
 
@@ -189,17 +163,17 @@ TEST(FixedRateLoop, ProbeDetectsAnAllocatingTick) {  // the probe itself works
   class Allocating : public TickHandler {
    public:
     TickAction on_tick(std::uint64_t, double) noexcept override {
-      t_count_allocations = true;
+      test::t_allocation_probe_armed = true;
       grown.push_back(1);  // an unreserved vector: allocates
       return TickAction::kStop;
     }
     std::vector<int> grown;
   } handler;
-  g_loop_allocations = 0;
+  test::g_armed_allocations = 0;
   FixedRateLoop loop(simulated(1));
   loop.start(handler);
   loop.join();
-  EXPECT_GE(g_loop_allocations.load(), 1U);
+  EXPECT_GE(test::g_armed_allocations.load(), 1U);
 }
 
 TEST(FixedRateLoop, RejectsBadRate) {

@@ -6,7 +6,6 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
-#include <new>
 #include <random>
 #include <sstream>
 #include <string>
@@ -17,32 +16,7 @@
 #include <teleop/io/telemetry_columns.hpp>
 #include <teleop/io/telemetry_log.hpp>
 
-// Allocation probe for this test binary: counts operator new calls on a thread that armed it.
-namespace {
-std::atomic<std::uint64_t> g_armed_allocations{0};
-thread_local bool t_count_allocations = false;
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (t_count_allocations) g_armed_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) {
-  return operator new(size);
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
+#include "../support/allocation_probe.hpp"
 
 namespace teleop::io {
 namespace {
@@ -247,14 +221,14 @@ TEST(TelemetryLog, PushDoesNotAllocate) {
   TelemetryLog log("");
   log.start();
   TelemetrySample sample;
-  g_armed_allocations = 0;
-  t_count_allocations = true;
+  test::g_armed_allocations = 0;
+  test::t_allocation_probe_armed = true;
   for (std::uint64_t i = 0; i < 20000; ++i) {  // beyond capacity, so the drop path runs too
     sample.tick = i;
     log.push(sample);
   }
-  t_count_allocations = false;
-  EXPECT_EQ(g_armed_allocations.load(), 0U);
+  test::t_allocation_probe_armed = false;
+  EXPECT_EQ(test::g_armed_allocations.load(), 0U);
   log.stop_and_flush();
   EXPECT_EQ(log.samples_written() + log.samples_dropped(), 20000U);
 }

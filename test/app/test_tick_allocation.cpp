@@ -1,0 +1,49 @@
+// The daemon's whole tick on the shipped experiment's configuration (cable plant, mini45 model,
+// telemetry push) allocates nothing: the loop-thread promise, checked on the production path.
+
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include <teleop/app/config.hpp>
+#include <teleop/app/hardware.hpp>
+#include <teleop/app/teleop_tick.hpp>
+#include <teleop/io/telemetry_log.hpp>
+#include <teleop/model/urdf_loader.hpp>
+
+#include "../support/allocation_probe.hpp"
+
+namespace teleop::app {
+namespace {
+
+TEST(TickAllocation, PlantTickWithTelemetryAllocatesNothing) {
+  const LoadedConfig loaded =
+      load_config(std::string(TELEOP_SOURCE_DIR) + "/config/experiments/tracking-5mm.yaml");
+  const Config& c = loaded.config;
+  const core::KinematicModel model = model::load_urdf(c.robot.urdf);
+  core::Controller controller(model, c.controller_params());
+  const auto hardware = make_hardware(c, model);
+  hardware->start();
+  io::TelemetryLog log("");
+  log.start();
+  TickOptions options;
+  options.period_s = 1.0 / c.loop.rate_hz;
+  TeleopTick tick(controller, *hardware, &log, options);
+  tick.hardware_ready();
+
+  constexpr std::uint64_t kTicks = 5000;  // 5 s: through a sine peak and a reversal
+  test::g_armed_allocations = 0;
+  {
+    const test::ScopedAllocationProbe probe;
+    for (std::uint64_t k = 0; k < kTicks; ++k) {
+      tick.on_tick(k, static_cast<double>(k) * options.period_s);
+    }
+  }
+  log.stop_and_flush();
+  EXPECT_EQ(test::g_armed_allocations.load(), 0U);
+  EXPECT_EQ(tick.state(), State::kFollowing);
+  EXPECT_EQ(log.samples_written() + log.samples_dropped(), kTicks);
+}
+
+}  // namespace
+}  // namespace teleop::app
