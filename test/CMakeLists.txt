@@ -10,6 +10,12 @@ teleop_test(teleop_e2e_tests   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/e2e/*.cpp   L
 if(TARGET teleop-kin AND TARGET teleop_model_tests)
   add_dependencies(teleop_model_tests teleop-kin)
 endif()
+# The e2e tests and the plant's reproducibility test run the built teleopd.
+foreach(t teleop_e2e_tests teleop_hw_tests)
+  if(TARGET ${t})
+    add_dependencies(${t} teleopd)
+  endif()
+endforeach()
 # teleop-bench, run briefly so CI builds and exercises it (its figures are not asserted).
 if(TARGET teleop-bench)
   add_test(NAME teleop_bench_smoke COMMAND teleop-bench --benchmark_min_time=0.01)

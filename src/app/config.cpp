@@ -1,7 +1,7 @@
 #include <cerrno>
-#include <cstring>
 #include <fstream>
 #include <sstream>
+#include <system_error>
 
 #include <yaml-cpp/yaml.h>
 
@@ -92,13 +92,17 @@ void apply_override(YAML::Node& root, const std::string& arg, std::set<std::stri
     if (part.empty()) throw ConfigError("--set", key, "empty key segment", text);
     const bool last = i + 1 == parts.size();
     // Keys are recorded as the reader names them: a.b[2].c.
-    const std::string here = node.IsSequence() ? path + "[" + part + "]"
-                             : path.empty()    ? part
-                                               : path + "." + part;
+    std::string here = path;
+    if (node.IsSequence()) {
+      here.append("[").append(part).append("]");
+    } else {
+      here.append(path.empty() ? "" : ".").append(part);
+    }
     if (node.IsSequence()) {
       std::size_t index = 0;
       if (!parse_index(part, index) || index >= node.size()) {
-        throw ConfigError("--set", key, path + " has no item " + part, text);
+        throw ConfigError("--set", key, std::string(path).append(" has no item ").append(part),
+                          text);
       }
       if (last) {
         node[index] = value;
@@ -144,7 +148,7 @@ LoadedConfig load_config(const std::string& path, std::span<const std::string> o
   std::ifstream in(path);
   if (!in) {
     throw ConfigError(path, "--config",
-                      std::string("cannot open the file: ") + std::strerror(errno), path);
+                      "cannot open the file: " + std::generic_category().message(errno), path);
   }
   std::stringstream content;
   content << in.rdbuf();

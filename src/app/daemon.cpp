@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <utility>
 
 #include <teleop/app/daemon.hpp>
 #include <teleop/app/tracking_section.hpp>
@@ -36,7 +37,8 @@ std::string describe(const FaultRecord& f) {
 
 }  // namespace
 
-Daemon::Daemon(const CommandLine& cli, const LoadedConfig& config) : cli_(cli), loaded_(config) {
+Daemon::Daemon(CommandLine cli, LoadedConfig config)
+    : cli_(std::move(cli)), loaded_(std::move(config)) {
   check_run_options(cli_, loaded_);
   const Config& c = loaded_.config;
   if (!cli_.log_path.empty()) {

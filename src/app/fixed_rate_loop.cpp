@@ -1,11 +1,11 @@
 #include <cerrno>
 #include <cmath>
 #include <condition_variable>
+#include <ctime>
 #include <mutex>
 #include <pthread.h>
 #include <stdexcept>
 #include <string>
-#include <time.h>
 #include <utility>
 
 #include <teleop/app/fixed_rate_loop.hpp>

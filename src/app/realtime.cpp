@@ -19,7 +19,7 @@ std::string os_reason(int error) {
 
 // Touches a stack region now so that page faults happen here, not in the first ticks.
 void prefault_stack() noexcept {
-  constexpr std::size_t kStackPrefaultBytes = 256U * 1024U;
+  constexpr std::size_t kStackPrefaultBytes = std::size_t{256} * 1024;
   unsigned char stack[kStackPrefaultBytes];
   volatile unsigned char* const page = stack;  // volatile: the writes may not be optimised away
   for (std::size_t i = 0; i < kStackPrefaultBytes; i += 4096U) page[i] = 0;

@@ -45,7 +45,7 @@ int check_config(const CommandLine& cli, const LoadedConfig& config, std::ostrea
   return kExitOk;
 }
 
-int report_fatal(std::exception_ptr error, std::ostream& err) noexcept {
+int report_fatal(const std::exception_ptr& error, std::ostream& err) noexcept {
   try {
     try {
       std::rethrow_exception(error);

@@ -23,6 +23,11 @@ SummarySection tracking_section(const TrackingSummary& s) {
   w.end_object();
 
   char text[256];
+  if (s.samples == 0) {  // the statistics are over the cycles after the first
+    std::snprintf(text, sizeof text,
+                  "  tracking: not scored (the run is shorter than two reference cycles)\n");
+    return SummarySection{"tracking", w.str(), text};
+  }
   std::snprintf(text, sizeof text,
                 "  tracking: peak error %.3f mm, reversal dead input %.3f mm, mean |e| %.3f mm, "
                 "rms %.3f mm, max %.3f mm, p2p %.3f mm\n",

@@ -83,6 +83,10 @@ TEST(TeleopKin, IkStatusesAndSelection) {
   const ToolRun bad = run("ik 0.24902 0 0.07211 1 0 0 0.1");
   EXPECT_THAT(bad.out,
               HasSubstr("\"status\":\"invalid_target\",\"solutions\":[],\"selected\":null"));
+  // A pure-w quaternion of norm 2: a unit-norm formula would turn it into the identity.
+  EXPECT_THAT(run("ik 0.24902 0 0.07211 0 0 0 2").out, HasSubstr("\"status\":\"invalid_target\""));
+  EXPECT_THAT(run("ik 0.24902 0 0.07211 0 0 0 1.000001").out,
+              HasSubstr("\"status\":\"invalid_target\""));
   EXPECT_THAT(run("ik 0.2 0 0.2 0 0 0 1 --seed 0 0 0 0 0.5 0" + symmetric()).out,
               HasSubstr("\"status\""));
 }

@@ -114,12 +114,22 @@ int run_fk(const Args& a, const teleop::core::Kinematics& kin) {
   return 0;
 }
 
+/// The homogeneous quaternion-to-matrix formula: ‖q‖²·R for any q. Eigen's toRotationMatrix()
+/// assumes ‖q‖ = 1, so (0, 0, 0, 2) would silently become the identity; this keeps a wrong norm
+/// visible to the IK's orthonormality check, which refuses it as invalid_target.
+Eigen::Matrix3d rotation_keeping_norm(double x, double y, double z, double w) {
+  Eigen::Matrix3d r;
+  r << w * w + x * x - y * y - z * z, 2.0 * (x * y - w * z), 2.0 * (x * z + w * y),  //
+      2.0 * (x * y + w * z), w * w - x * x + y * y - z * z, 2.0 * (y * z - w * x),   //
+      2.0 * (x * z - w * y), 2.0 * (y * z + w * x), w * w - x * x - y * y + z * z;
+  return r;
+}
+
 int run_ik(const Args& a, const teleop::core::KinematicModel& model) {
   expect_count(a, 7, "X Y Z QX QY QZ QW");
   const JointVector seed = a.seed.empty() ? JointVector(JointVector::Zero()) : joints(a.seed);
-  const Eigen::Quaterniond r(a.numbers[6], a.numbers[3], a.numbers[4], a.numbers[5]);
   Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
-  target.linear() = r.toRotationMatrix();  // deliberately not normalised (see the usage text)
+  target.linear() = rotation_keeping_norm(a.numbers[3], a.numbers[4], a.numbers[5], a.numbers[6]);
   target.translation() << a.numbers[0], a.numbers[1], a.numbers[2];
   const teleop::core::InverseKinematics ik(model, {});
   teleop::core::IkSolutions all;

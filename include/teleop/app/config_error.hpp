@@ -31,7 +31,7 @@ class KeyOrigins {
   /// A ConfigError located at key.
   [[nodiscard]] ConfigError error(const std::string& key, std::string_view reason,
                                   std::string_view got) const {
-    return ConfigError(of(key), key, reason, got);
+    return {of(key), key, reason, got};
   }
   void set_file(const std::string& file) { file_ = file; }
   [[nodiscard]] const std::string& file() const noexcept { return file_; }

@@ -34,7 +34,7 @@ inline constexpr int kExitInternal = 1;  ///< an unexpected exception (a bug)
 
 class Daemon {
  public:
-  Daemon(const CommandLine& cli, const LoadedConfig& config);
+  Daemon(CommandLine cli, LoadedConfig config);
   ~Daemon();
   Daemon(const Daemon&) = delete;
   Daemon& operator=(const Daemon&) = delete;
@@ -78,6 +78,6 @@ void check_run_options(const CommandLine& cli, const LoadedConfig& config);
                                std::ostream& out, std::ostream& err);
 
 /// The catch-all of main(): prints one line for the exception on err, returns the exit code.
-[[nodiscard]] int report_fatal(std::exception_ptr error, std::ostream& err) noexcept;
+[[nodiscard]] int report_fatal(const std::exception_ptr& error, std::ostream& err) noexcept;
 
 }  // namespace teleop::app

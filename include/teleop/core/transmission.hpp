@@ -3,6 +3,8 @@
 // The ratio carries the sign (a motor mounted the other way has a negative ratio). Ticks are the
 // driver's business: this stays in radians.
 
+#include <utility>
+
 #include <teleop/core/types.hpp>
 
 namespace teleop::core {
@@ -14,7 +16,7 @@ struct TransmissionParams {
 
 class Transmission {
  public:
-  explicit Transmission(const TransmissionParams& params) noexcept : params_(params) {}
+  explicit Transmission(TransmissionParams params) noexcept : params_(std::move(params)) {}
 
   [[nodiscard]] JointVector motor_from_joint(const JointVector& q_rad) const noexcept {
     return params_.ratio.cwiseProduct(q_rad) + params_.offset_rad;
