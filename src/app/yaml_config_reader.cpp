@@ -45,10 +45,10 @@ std::string describe(const YAML::Node& node) {
   return text;
 }
 
-YamlConfigReader::YamlConfigReader(const ReadContext& context, YAML::Node map, std::string prefix,
-                                   int anchor_line)
+YamlConfigReader::YamlConfigReader(const ReadContext& context, const YAML::Node& map,
+                                   std::string prefix, int anchor_line)
     : context_(context),
-      map_(std::move(map)),
+      map_(map),  // a YAML::Node is a handle: copying it shares the tree
       prefix_(std::move(prefix)),
       anchor_line_(anchor_line),
       last_key_line_(anchor_line) {}

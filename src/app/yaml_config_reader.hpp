@@ -26,7 +26,8 @@ class YamlConfigReader final : public ConfigVisitor {
  public:
   /// map must be a mapping or null; prefix is its dotted path ("" at the root); anchor_line is
   /// the line reported for keys missing from it.
-  YamlConfigReader(const ReadContext& context, YAML::Node map, std::string prefix, int anchor_line);
+  YamlConfigReader(const ReadContext& context, const YAML::Node& map, std::string prefix,
+                   int anchor_line);
 
   /// Reads one mapping: first rejects the keys body does not name (so a misspelt key is
   /// reported before the defaults it leaves missing), then reads the keys body names.

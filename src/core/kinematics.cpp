@@ -1,9 +1,11 @@
+#include <utility>
+
 #include <teleop/core/closed_form.hpp>
 #include <teleop/core/kinematics.hpp>
 
 namespace teleop::core {
 
-Kinematics::Kinematics(const KinematicModel& model) : model_(model) {}
+Kinematics::Kinematics(KinematicModel model) : model_(std::move(model)) {}
 
 Eigen::Isometry3d Kinematics::base_T_tool(const JointVector& q) const noexcept {
   const JointVector theta = closed_form::model_angles(model_, q);

@@ -57,7 +57,7 @@ double LatencyHistogram::quantile(double q) const noexcept {
   if (q == 0.0) return min_;
   if (q == 1.0) return max_;
   // Nearest rank: the smallest sample with at least ceil(q·n) samples at or below it.
-  const double n = static_cast<double>(count_);
+  const auto n = static_cast<double>(count_);
   auto rank = static_cast<std::uint64_t>(std::ceil(q * n));
   rank = std::clamp<std::uint64_t>(rank, 1, count_);
   std::uint64_t seen = 0;

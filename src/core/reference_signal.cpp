@@ -1,11 +1,12 @@
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include <teleop/core/reference_signal.hpp>
 
 namespace teleop::core {
 
-ReferenceSignal::ReferenceSignal(const ReferenceParams& params) noexcept : params_(params) {}
+ReferenceSignal::ReferenceSignal(ReferenceParams params) noexcept : params_(std::move(params)) {}
 
 double ReferenceSignal::displacement_m(double time_s) const noexcept {
   const double tau = time_s - params_.start_s;

@@ -16,8 +16,8 @@ constexpr std::size_t kFileBufferBytes = 1U << 20U;
 
 TelemetryLog::TelemetryLog(const std::string& path) : TelemetryLog(path, Observer{}) {}
 
-TelemetryLog::TelemetryLog(const std::string& path, Observer observer)
-    : path_(path), observer_(std::move(observer)), ring_(std::make_unique<Ring>()) {
+TelemetryLog::TelemetryLog(std::string path, Observer observer)
+    : path_(std::move(path)), observer_(std::move(observer)), ring_(std::make_unique<Ring>()) {
   if (!path_.empty()) {
     file_ = std::fopen(path_.c_str(), "w");
     if (file_ == nullptr) {

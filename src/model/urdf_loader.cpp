@@ -25,7 +25,7 @@ ZeroPose zero_pose(const std::vector<ChainJoint>& chain) {
     if (!j.revolute) continue;
     z.names.push_back(j.name);
     z.axis.push_back((t.linear() * j.axis).normalized());
-    z.point.push_back(t.translation());
+    z.point.emplace_back(t.translation());
     z.limits.push_back(j.limits);
   }
   z.base_T_tip = t;
@@ -70,7 +70,7 @@ Eigen::Vector3d closest_point(const Eigen::Vector3d& p, const Eigen::Vector3d& a
   const double denom = 1.0 - ab * ab;  // a, b unit and not parallel (checked by the caller)
   const double s = (ab * b.dot(w) - a.dot(w)) / denom;
   const double t = (b.dot(w) - ab * a.dot(w)) / denom;
-  const Eigen::Vector3d on_a = p + s * a;
+  Eigen::Vector3d on_a = p + s * a;  // not const: returned by move
   distance = (on_a - (q + t * b)).norm();
   return on_a;
 }

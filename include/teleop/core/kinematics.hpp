@@ -8,7 +8,7 @@ namespace teleop::core {
 
 class Kinematics {
  public:
-  explicit Kinematics(const KinematicModel& model);
+  explicit Kinematics(KinematicModel model);
 
   /// Pose of tool0 in base_link for joint positions q [rad] (URDF convention).
   [[nodiscard]] Eigen::Isometry3d base_T_tool(const JointVector& q) const noexcept;

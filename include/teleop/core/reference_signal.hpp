@@ -23,7 +23,7 @@ struct ReferenceParams {
 
 class ReferenceSignal {
  public:
-  explicit ReferenceSignal(const ReferenceParams& params) noexcept;
+  explicit ReferenceSignal(ReferenceParams params) noexcept;
 
   /// Displacement along the axis at time t [m]; zero before start_s.
   [[nodiscard]] double displacement_m(double time_s) const noexcept;

@@ -29,7 +29,7 @@ class TelemetryLog {
   /// Opens (truncates) path for writing; "" writes no file. Throws std::runtime_error naming
   /// the path when it cannot be opened.
   explicit TelemetryLog(const std::string& path);
-  TelemetryLog(const std::string& path, Observer observer);
+  TelemetryLog(std::string path, Observer observer);
   ~TelemetryLog();  ///< stop_and_flush() if still running
   TelemetryLog(const TelemetryLog&) = delete;
   TelemetryLog& operator=(const TelemetryLog&) = delete;

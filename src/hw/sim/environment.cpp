@@ -1,10 +1,11 @@
 #include <algorithm>
+#include <utility>
 
 #include <teleop/hw/sim/environment.hpp>
 
 namespace teleop::hw::sim {
 
-Environment::Environment(const EnvironmentParams& params) noexcept : params_(params) {
+Environment::Environment(EnvironmentParams params) noexcept : params_(std::move(params)) {
   if (params_.base_axis.norm() > 0.0) params_.base_axis.normalize();
 }
 

@@ -28,7 +28,7 @@ struct EnvironmentParams {
 
 class Environment {
  public:
-  explicit Environment(const EnvironmentParams& params = {}) noexcept;
+  explicit Environment(EnvironmentParams params = {}) noexcept;
 
   /// Fixes the contact point from the tool's rest position at start.
   void anchor(const Eigen::Vector3d& base_p_tool_rest) noexcept;
