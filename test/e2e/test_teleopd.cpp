@@ -163,7 +163,37 @@ struct BadRun {
 
 TEST_F(Teleopd, ConfigAndUsageErrorsExitWith2AndOneLine) {
   std::ofstream(file("unknown.yaml")) << "robot:\n  urdf: x.urdf\n  colour: red\n";
+  // The shipped sim config with one line broken, so each file differs from a valid one by
+  // exactly the fault under test.
+  const std::string sim = read_file(kSimConfig);
+  const auto broken = [&](const std::string& name, const std::string& from, const std::string& to) {
+    std::string text = sim;
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    std::ofstream(file(name)) << text;
+    return where(file(name), to);  // FILE:LINE of the broken line
+  };
+  const std::string wrong_type = broken("type.yaml", "rate_hz: 1000", "rate_hz: fast");
+  const std::string nan = broken("nan.yaml", "rate_hz: 1000", "rate_hz: .nan");
+  const std::string negative = broken("negative.yaml", "rate_hz: 1000", "rate_hz: -5");
+  const std::string bad_enum = broken("enum.yaml", "realtime: try", "realtime: sometimes");
+  const std::string short_list =
+      broken("list.yaml", "home_q_rad: [0.0, 0.3, -0.4, 0.0, -0.8, 0.0]", "home_q_rad: [0.0, 0.3]");
+  const std::string missing = broken("missing.yaml", "    driver: sim\n  ft:", "  ft:");
+  const std::string syntax = broken("syntax.yaml", "axis: [1.0, 0.0, 0.0]", "axis: [1.0, 0.0, 0.0");
   const std::vector<BadRun> cases{
+      {{"--config", file("type.yaml")},
+       wrong_type + ": loop.rate_hz: expected a number (got fast)"},
+      {{"--config", file("nan.yaml")}, nan + ": loop.rate_hz: must be finite (got .nan)"},
+      {{"--config", file("negative.yaml")},
+       negative + ": loop.rate_hz: must be at least 1 (got -5)"},
+      {{"--config", file("enum.yaml")},
+       bad_enum + ": loop.realtime: must be one of off, try, require (got sometimes)"},
+      {{"--config", file("list.yaml")},
+       short_list + ": controller.home_q_rad: expected a list of 6 numbers (got [0.0, 0.3])"},
+      {{"--config", file("missing.yaml")}, ": hardware.motors.driver: required key missing"},
+      {{"--config", file("syntax.yaml")}, ": (yaml): syntax error"},
       {{"--config", file("unknown.yaml"), "--check-config"},
        file("unknown.yaml") + ":3: robot.colour: unknown key (got red)"},
       {{"--config", file("absent.yaml")}, file("absent.yaml") + ": --config: cannot open"},
