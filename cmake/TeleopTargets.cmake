@@ -1,5 +1,6 @@
-# One static library per layer of design.md §3, its sources found by glob so adding a file to a
-# layer needs no CMake edit. Dependencies point one way: app → io, hw, model → core.
+# One static library per layer (core, model, hw, io, app: the README's "What is where"), its
+# sources found by glob so adding a file to a layer needs no CMake edit. Dependencies point one
+# way: app → io, hw, model → core.
 function(teleop_library name)
   cmake_parse_arguments(A "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
   file(GLOB srcs CONFIGURE_DEPENDS ${A_SOURCES})

@@ -1,4 +1,4 @@
-// Analytic IK of the dental manipulator (dental paper Eq. 4–6, design.md §5): the wrist centre
+// Analytic IK of the dental manipulator (dental paper Eq. 4–6): the wrist centre
 // from the tool pose, θ1 (two shoulder branches), θ3 (two elbow roots), θ2, then θ4–θ6 from
 // R36 = R03ᵀ·R06 (two wrist branches). Every candidate is checked by the forward kinematics.
 #include <algorithm>

@@ -1,5 +1,5 @@
 #pragma once
-// One tick of teleopd (design.md §2), as a pure function of (parameters, state, inputs):
+// One tick of teleopd, as a pure function of (parameters, state, inputs):
 // reference → target pose X_s → IK with selection → q → transmission → goal γ.
 // No I/O, no allocation, no lock, no exception; the same inputs give the same bits.
 

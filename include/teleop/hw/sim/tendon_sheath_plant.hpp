@@ -1,5 +1,5 @@
 #pragma once
-// The simulated arm (design.md §6): six DYNAMIXEL servos, each driving its joint through a pair
+// The simulated arm: six DYNAMIXEL servos, each driving its joint through a pair
 // of tendons in sheaths (TendonSheathJoint), the joints giving the tool pose by FK, the
 // environment pushing back along one axis, its load reaching the joints through τ = Jᵀ·F and
 // stretching the cables, and the mini45 reading the contact wrench.
