@@ -39,7 +39,7 @@ struct ControllerConfig {
 enum class MotorDriver { kSim, kDynamixel };
 enum class FtDriver { kSim, kAti };
 
-/// hardware.motors.sim: the foundation's simulated motors (first-order lag, velocity limit).
+/// hardware.motors.sim: the simulated DYNAMIXELs of the plant (first-order lag, velocity limit).
 struct SimMotorsConfig {
   double time_constant_s{0.01};    ///< first-order lag of each motor [s]
   double max_velocity_rad_s{4.8};  ///< highest motor speed (XM430-W350: 46 rpm) [rad/s]
