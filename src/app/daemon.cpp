@@ -72,7 +72,11 @@ Daemon::Daemon(CommandLine cli, LoadedConfig config)
   }
   if (!c.log.path.empty() || observer) {
     try {
-      log_ = std::make_unique<io::TelemetryLog>(c.log.path, observer);
+      // Under --fast there is no deadline to keep, so the log waits rather than drop a tick.
+      log_ =
+          std::make_unique<io::TelemetryLog>(c.log.path, observer,
+                                             cli_.fast ? io::TelemetryLog::Overflow::kWait
+                                                       : io::TelemetryLog::Overflow::kDropAndCount);
     } catch (const std::runtime_error& e) {
       throw loaded_.origins.error("log.path", e.what(), c.log.path);
     }
@@ -85,7 +89,6 @@ Daemon::Daemon(CommandLine cli, LoadedConfig config)
   tick.period_s = 1.0 / c.loop.rate_hz;
   tick.autostart = c.controller.autostart;
   tick.stop_on_fault = cli_.fast;
-  tick.lossless_log = cli_.fast;  // no deadline to keep: every tick is logged
   tick.max_consecutive_hw_errors = c.safety.max_consecutive_hw_errors;
   tick_ = std::make_unique<TeleopTick>(*controller_, *hardware_, log_.get(), tick,
                                        &detail::stop_signal_count());

@@ -103,11 +103,7 @@ TickAction TeleopTick::on_tick(std::uint64_t tick, double time_s) noexcept {
     sample_.compute_us =
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - started)
             .count();
-    if (options_.lossless_log) {
-      log_->push_waiting(sample_);
-    } else {
-      log_->push(sample_);
-    }
+    log_->push(sample_);  // drops and counts in real time, waits under --fast
   }
 
   if (machine_.state() == State::kStopping) return TickAction::kStop;

@@ -16,8 +16,11 @@ constexpr std::size_t kFileBufferBytes = 1U << 20U;
 
 TelemetryLog::TelemetryLog(const std::string& path) : TelemetryLog(path, Observer{}) {}
 
-TelemetryLog::TelemetryLog(std::string path, Observer observer)
-    : path_(std::move(path)), observer_(std::move(observer)), ring_(std::make_unique<Ring>()) {
+TelemetryLog::TelemetryLog(std::string path, Observer observer, Overflow overflow)
+    : path_(std::move(path)),
+      observer_(std::move(observer)),
+      overflow_(overflow),
+      ring_(std::make_unique<Ring>()) {
   if (!path_.empty()) {
     file_ = std::fopen(path_.c_str(), "w");
     if (file_ == nullptr) {
@@ -48,13 +51,14 @@ void TelemetryLog::start() {
 }
 
 bool TelemetryLog::push(const TelemetrySample& sample) noexcept {
-  if (ring_->try_push(sample)) return true;
-  dropped_.fetch_add(1, std::memory_order_relaxed);
-  return false;
-}
-
-void TelemetryLog::push_waiting(const TelemetrySample& sample) noexcept {
-  while (!ring_->try_push(sample)) std::this_thread::yield();
+  while (!ring_->try_push(sample)) {
+    if (overflow_ == Overflow::kDropAndCount) {
+      dropped_.fetch_add(1, std::memory_order_relaxed);
+      return false;
+    }
+    std::this_thread::yield();
+  }
+  return true;
 }
 
 void TelemetryLog::consume(const TelemetrySample& sample) noexcept {

@@ -173,17 +173,19 @@ TEST(TelemetryLog, FullRingDropsAndCounts) {
   std::remove(path.c_str());
 }
 
-TEST(TelemetryLog, PushWaitingKeepsEverySampleBeyondTheRingsCapacity) {
+TEST(TelemetryLog, WaitPolicyKeepsEverySampleBeyondTheRingsCapacity) {
   // Four ring-fulls pushed faster than any writer drains them: simulated time loses nothing.
   constexpr std::uint64_t kSamples = 4 * TelemetryLog::kRingCapacity;
   std::uint64_t next = 0;
   bool in_order = true;
-  TelemetryLog log("", [&](const TelemetrySample& s) { in_order = in_order && s.tick == next++; });
+  TelemetryLog log(
+      "", [&](const TelemetrySample& s) { in_order = in_order && s.tick == next++; },
+      TelemetryLog::Overflow::kWait);
   log.start();
   TelemetrySample sample;
   for (std::uint64_t i = 0; i < kSamples; ++i) {
     sample.tick = i;
-    log.push_waiting(sample);
+    EXPECT_TRUE(log.push(sample));
   }
   log.stop_and_flush();
   EXPECT_EQ(log.samples_dropped(), 0U);

@@ -40,7 +40,6 @@ struct TickOptions {
   double period_s{0.001};             ///< tick period, the step of the simulated devices [s]
   bool autostart{true};               ///< ready → following without a command
   bool stop_on_fault{false};          ///< end the run when a fault latches (--fast)
-  bool lossless_log{false};           ///< wait for log space instead of dropping (--fast)
   int max_consecutive_hw_errors{10};  ///< failed reads/writes in a row that latch a fault
 };
 

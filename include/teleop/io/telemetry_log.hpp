@@ -25,11 +25,16 @@ class TelemetryLog {
   /// Called on the writer thread for every sample, in tick order (may allocate, may be slow:
   /// a slow observer fills the ring and drops samples, it never stalls the loop).
   using Observer = std::function<void(const TelemetrySample&)>;
+  /// What push() does when the ring is full.
+  enum class Overflow {
+    kDropAndCount,  ///< real time: drop the sample and count it; the loop never waits
+    kWait,          ///< simulated time (--fast): yield until there is room; nothing is lost
+  };
 
   /// Opens (truncates) path for writing; "" writes no file. Throws std::runtime_error naming
   /// the path when it cannot be opened.
   explicit TelemetryLog(const std::string& path);
-  TelemetryLog(std::string path, Observer observer);
+  TelemetryLog(std::string path, Observer observer, Overflow overflow = Overflow::kDropAndCount);
   ~TelemetryLog();  ///< stop_and_flush() if still running
   TelemetryLog(const TelemetryLog&) = delete;
   TelemetryLog& operator=(const TelemetryLog&) = delete;
@@ -38,12 +43,11 @@ class TelemetryLog {
 
   /// Writes the header and starts the writer thread. Throws std::logic_error when called twice.
   void start();
-  /// Loop side (one producer thread): copies the sample into the ring; false (and counted in
-  /// samples_dropped()) when the ring is full. Wait-free, no allocation.
+  /// Loop side (one producer thread): copies the sample into the ring. When the ring is full,
+  /// kDropAndCount returns false and counts the drop (wait-free); kWait yields until the writer
+  /// makes room (it cannot hang: the writer drains the ring until stop_and_flush()). No
+  /// allocation either way.
   bool push(const TelemetrySample& sample) noexcept;
-  /// Simulated time only: waits (yielding the CPU) until the ring has room. Never drops; it
-  /// cannot hang, since the writer drains the ring until stop_and_flush(). No allocation.
-  void push_waiting(const TelemetrySample& sample) noexcept;
   /// Writes everything still queued, joins the writer, flushes and closes the file. Throws
   /// std::runtime_error naming the path if a write failed. Idempotent.
   void stop_and_flush();
@@ -65,6 +69,7 @@ class TelemetryLog {
 
   std::string path_;
   Observer observer_;
+  Overflow overflow_;
   std::FILE* file_{nullptr};
   std::unique_ptr<Ring> ring_;  // ~6 MB: on the heap, allocated in the constructor
   std::thread writer_;
