@@ -65,8 +65,12 @@ void check_run_options(const CommandLine& cli, const LoadedConfig& config) {
   const HardwareConfig& hw = config.config.hardware;
   check_motor_ids(config);
   if (!cli.fast) return;
-  if (config.config.master.source == MasterSourceKind::kUdp) {  // a sender lives in real time
-    throw config.origins.error("master.source", "--fast runs on simulated time", "udp");
+  // A network master (a UDP bridge, a DDS master station) lives in real time: unpaced, its
+  // samples arrive in wall time and would look stale or from the future.
+  const MasterSourceKind source = config.config.master.source;
+  if (source == MasterSourceKind::kUdp || source == MasterSourceKind::kDds) {
+    throw config.origins.error("master.source", "--fast runs on simulated time",
+                               name_of(source, kMasterSourceNames));
   }
   if (hw.motors.driver != MotorDriver::kSim) {
     throw config.origins.error("hardware.motors.driver", "--fast needs simulated hardware",

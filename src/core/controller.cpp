@@ -54,19 +54,14 @@ ControllerParams checked(ControllerParams p) {
   return p;
 }
 
-// The law's command may move by at most this share of what the step guard and the joint's
-// velocity limit allow in a tick: a saturated command, not a fault.
-constexpr double kAdaptiveStepShare = 0.9;
+// In following, a joint moves at most this share of what the step guard and the velocity guard
+// allow in a tick (the IK's target and the adaptive law's command alike): a saturated motion,
+// never a fault the controller caused itself; the margin keeps rounding off the guards.
+constexpr double kFollowStepShare = 0.9;
 
-JointVector adaptive_step_limits(const KinematicModel& model, const ControllerParams& p) {
-  JointVector limit;
-  for (int i = 0; i < kJointCount; ++i) {
-    const double v = model.limits[static_cast<std::size_t>(i)].velocity_rad_s;
-    double step = p.max_joint_step_rad;
-    if (v > 0.0) step = std::min(step, v * p.safety.velocity_limit_scale * p.period_s);
-    limit[i] = kAdaptiveStepShare * step;
-  }
-  return limit;
+JointVector follow_step_limits(const KinematicModel& model, const ControllerParams& p) {
+  const JointVector guard = velocity_guard_steps(p.safety, model.limits, p.period_s);
+  return kFollowStepShare * guard.cwiseMin(p.max_joint_step_rad);
 }
 
 std::array<AdaptiveBacklashCompensator, kJointCount> laws(const AdaptiveBacklashParams& p) {
@@ -88,7 +83,7 @@ Controller::Controller(const KinematicModel& model, const ControllerParams& para
       impedance_(params_.impedance, params_.period_s),
       safety_(params_.safety, model.limits, params_.period_s),
       adaptive_(laws(params_.adaptive)),
-      adaptive_max_step_(adaptive_step_limits(model, params_)),
+      follow_max_step_(follow_step_limits(model, params_)),
       home_(ik_.kinematics().base_T_tool(params_.home_q_rad)),
       move_(capped_homing_limits(model, params_), params_.period_s),
       actuated_last_(home_) {}
@@ -130,6 +125,7 @@ bool Controller::follow() noexcept {
   compensator_.reset();
   for (AdaptiveBacklashCompensator& law : adaptive_) law.reset();
   q_anchor_ = q_goal_;
+  q_reference_ = q_goal_;
   impedance_.reset();
   wrench_.start_tare();
   safety_.reset(q_goal_);
@@ -229,6 +225,7 @@ ControllerStatus Controller::send(const JointVector& q, ControllerStatus status,
     }
   }
   q_goal_ = q;
+  q_reference_ = output.q_reference_rad;
   goal_ = goal;
   output.q_target_rad = q_goal_;
   output.motor_goal_rad = goal_;

@@ -14,8 +14,9 @@ ControllerStatus Controller::follow_step(const ControllerInput& input, Controlle
   if (params_.master_space == MasterSpace::kJoint) {
     if (stale) return ControllerStatus::kMasterStale;
     joint_space_target(input, output, q);
-    adapt(input, output, q);
-    return ControllerStatus::kOk;
+    const ControllerStatus status = limited(q, output);
+    if (status == ControllerStatus::kOk) adapt(input, output, q);
+    return status;
   }
   MappingOutput mapped;
   mapping_.update({input.master, !stale}, mapped);
@@ -59,12 +60,14 @@ ControllerStatus Controller::actuate(const ControllerInput& input, ControllerOut
   const SafetyCause cause = safety_.check_wrench(base_w.head<3>(), imp.displacement.head<3>());
   if (cause != SafetyCause::kNone) return status_of(cause);
 
-  // Seed with the last goal, not the measurement: the measured joints lag by the cable's play,
-  // and seeding with them would let backlash pick the IK branch.
-  output.ik_status = ik_.solve(x_a, q_goal_, q);
+  // Seed with the last reference, not the measurement (the measured joints lag by the cable's
+  // play, and seeding with them would let backlash pick the IK branch) nor the adaptive law's
+  // command (which carries its correction for that play).
+  output.ik_status = ik_.solve(x_a, q_reference_, q);
   if (output.ik_status != IkStatus::kOk) return ControllerStatus::kIkFailed;
-  adapt(input, output, q);
-  return ControllerStatus::kOk;
+  const ControllerStatus status = limited(q, output);
+  if (status == ControllerStatus::kOk) adapt(input, output, q);
+  return status;
 }
 
 void Controller::joint_space_target(const ControllerInput& input, ControllerOutput& output,
@@ -74,6 +77,46 @@ void Controller::joint_space_target(const ControllerInput& input, ControllerOutp
   // The target pose is where the reference joints put the tool (for the log; nothing acts on it).
   output.base_T_tool_target = ik_.kinematics().base_T_tool(q);
   output.base_T_tool_actuated = output.base_T_tool_target;
+}
+
+namespace {
+
+// A target further than this from the last reference, at the follow path's joint speed, is not a
+// master that jumped or a loop that stalled: it is the IK's selection changing branch (the
+// nearest solution left the joint limits) or a singularity. Walking the arm there in joint space
+// would sweep the tool through the workspace, so it is a step fault, as an unlimited step was.
+constexpr double kMaxCatchUpS = 0.1;
+
+}  // namespace
+
+// A target the joints cannot reach in one tick is approached at the guards' speed: the whole step
+// from the last reference is scaled, not each joint clipped, so the joints stay on the segment
+// toward the IK's solution. Seeded from a point on that segment, the selection (nearest in the
+// joint metric) keeps the same branch. A non-finite target is left alone, for the guards.
+Controller::StepLimit Controller::limit_step(JointVector& q) const noexcept {
+  const JointVector step = q - q_reference_;
+  double ticks = 0.0;  // at the follow path's speed, the ticks to the target
+  for (int j = 0; j < kJointCount; ++j) {
+    ticks = std::max(ticks, std::abs(step[j]) / follow_max_step_[j]);
+  }
+  if (!(ticks > 1.0)) return StepLimit::kWithin;
+  if (ticks * params_.period_s > kMaxCatchUpS) return StepLimit::kTooFar;
+  q = q_reference_ + step / ticks;
+  return StepLimit::kLimited;
+}
+
+ControllerStatus Controller::limited(JointVector& q, ControllerOutput& output) const noexcept {
+  switch (limit_step(q)) {
+    case StepLimit::kWithin:
+      break;
+    case StepLimit::kLimited:
+      output.mapping_flags |= kMappingJointSpeedLimited;
+      break;
+    case StepLimit::kTooFar:
+      output.q_target_rad = q;  // logged for diagnosis; the motors still get the last goal
+      return ControllerStatus::kStepTooLarge;
+  }
+  return ControllerStatus::kOk;
 }
 
 void Controller::adapt(const ControllerInput& input, ControllerOutput& output,
@@ -94,7 +137,7 @@ void Controller::adapt(const ControllerInput& input, ControllerOutput& output,
     if (adaptive_[k].update(in, law) != AdaptiveBacklashResult::kOk) continue;
     // Through a servo lag the law asks for steps of k·Δy when the play takes up; the motor can
     // follow no faster than the guards allow, so the command saturates there instead of faulting.
-    const double step = adaptive_max_step_[j];
+    const double step = follow_max_step_[j];
     q[j] = std::clamp(q_anchor_[j] + law.command_rad, q_goal_[j] - step, q_goal_[j] + step);
     active = static_cast<std::uint8_t>(active | (1U << k));
   }

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <limits>
 
 #include <teleop/core/safety_monitor.hpp>
 
@@ -22,10 +23,23 @@ const char* to_string(SafetyCause cause) noexcept {
   return "unknown";
 }
 
+JointVector velocity_guard_steps(const SafetyParams& params,
+                                 const std::array<JointLimits, kJointCount>& limits,
+                                 double dt_s) noexcept {
+  JointVector step;
+  for (int j = 0; j < kJointCount; ++j) {
+    const double v = limits[static_cast<std::size_t>(j)].velocity_rad_s;
+    step[j] =
+        v > 0.0 ? v * params.velocity_limit_scale * dt_s : std::numeric_limits<double>::infinity();
+  }
+  return step;
+}
+
 SafetyMonitor::SafetyMonitor(const SafetyParams& params,
                              const std::array<JointLimits, kJointCount>& limits,
                              double dt_s) noexcept
     : params_(params),
+      max_step_(velocity_guard_steps(params, limits, dt_s)),
       oscillation_{OscillationDetector(params.displacement_oscillation, dt_s),
                    OscillationDetector(params.displacement_oscillation, dt_s),
                    OscillationDetector(params.displacement_oscillation, dt_s),
@@ -36,7 +50,6 @@ SafetyMonitor::SafetyMonitor(const SafetyParams& params,
     const JointLimits& l = limits[static_cast<std::size_t>(j)];
     lower_[j] = l.lower_rad + params.joint_limit_margin_rad;
     upper_[j] = l.upper_rad - params.joint_limit_margin_rad;
-    max_step_[j] = l.velocity_rad_s * params.velocity_limit_scale * dt_s;
   }
 }
 

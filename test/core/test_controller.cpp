@@ -220,26 +220,6 @@ TEST(Controller, HoldsWhenTheTargetIsUnreachable) {
   EXPECT_EQ(out.motor_goal_rad, held);
 }
 
-TEST(Controller, RefusesAJointStepLargerThanItsLimit) {
-  const auto m = asymmetric();
-  auto p = sine_params(m);
-  p.max_joint_step_rad = 1e-6;
-  Controller c(m, p);
-  const Transmission tr(p.transmission);
-  const JointVector gamma0 = tr.motor_from_joint(p.home_q_rad);
-  c.hold(gamma0);
-  c.follow();
-  ControllerInput in;
-  in.motor_position_rad = gamma0;
-  ControllerOutput out;
-  at_time(sine(), 0.0, in);
-  EXPECT_EQ(c.update(in, out), ControllerStatus::kOk);
-  const JointVector held = out.motor_goal_rad;
-  at_time(sine(), 1.0, in);  // 2 mm from home in one tick (the mapping's step limit)
-  EXPECT_EQ(c.update(in, out), ControllerStatus::kStepTooLarge);
-  EXPECT_EQ(out.motor_goal_rad, held);
-}
-
 TEST(Controller, SameInputsGiveTheSameBits) {
   const auto m = asymmetric();
   const auto p = sine_params(m);

@@ -111,10 +111,10 @@ TEST_F(Teleopd, FastRunLogsEveryTickEvenWhenTheLoopOutrunsTheWriter) {
 
 TEST_F(Teleopd, FaultUnderFastEndsTheRunWithExit4) {
   const RunResult r =
-      // 1 cm at 1000 rad/s: the first following tick asks for 8 mm of tool travel.
+      // A step guard of 1 µrad a tick: the sine's first following ticks ask for some 30 µrad,
+      // further than the follow path catches up at 0.9 µrad a tick (0.1 s).
       run_teleopd({"--config", kSimConfig, "--duration", "5", "--fast", "--set",
-                   "reference.angular_frequency_rad_s=1000", "--set", "reference.amplitude_m=0.01",
-                   "--summary-json", file("s.json")});
+                   "controller.max_joint_step_rad=1e-6", "--summary-json", file("s.json")});
   EXPECT_EQ(r.exit_code, 4) << r.err;
   const Json s = summary();
   EXPECT_EQ(s["state"].text, "fault");
@@ -255,6 +255,11 @@ TEST_F(Teleopd, ConfigAndUsageErrorsExitWith2AndOneLine) {
       {{"--config", kBenchConfig, "--fast", "--duration", "1"},
        where(kBenchConfig, "driver: dynamixel") +
            ": hardware.motors.driver: --fast needs simulated hardware (got dynamixel)"},
+      // A network master lives in wall time: unpaced, its samples would all look stale.
+      {{"--config", kSimConfig, "--fast", "--duration", "1", "--set", "master.source=udp"},
+       "--set: master.source: --fast runs on simulated time (got udp)"},
+      {{"--config", kSimConfig, "--fast", "--duration", "1", "--set", "master.source=dds"},
+       "--set: master.source: --fast runs on simulated time (got dds)"},
       {{"--duration", "1"}, "--config is required"},
       {{"--config", kSimConfig, "--duration", "-1"}, "--duration: must be a finite number"},
       {{"--config", kSimConfig, "--no-such-flag"}, "--no-such-flag"},

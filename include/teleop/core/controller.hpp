@@ -164,6 +164,9 @@ class Controller {
                                          JointVector& q) noexcept;
   void joint_space_target(const ControllerInput& input, ControllerOutput& output,
                           JointVector& q) const noexcept;
+  enum class StepLimit : std::uint8_t { kWithin, kLimited, kTooFar };
+  [[nodiscard]] StepLimit limit_step(JointVector& q) const noexcept;
+  [[nodiscard]] ControllerStatus limited(JointVector& q, ControllerOutput& output) const noexcept;
   void adapt(const ControllerInput& input, ControllerOutput& output, JointVector& q) noexcept;
   void report_adaptive(ControllerOutput& output) const noexcept;
   ControllerStatus send(const JointVector& q, ControllerStatus status, const ControllerInput& input,
@@ -180,7 +183,7 @@ class Controller {
   ImpedanceFilter impedance_;
   SafetyMonitor safety_;
   std::array<AdaptiveBacklashCompensator, kJointCount> adaptive_;
-  JointVector adaptive_max_step_;  // the law's command change per tick, within the guards [rad]
+  JointVector follow_max_step_;  // a joint's largest change per tick in following [rad]
   Eigen::Isometry3d home_;
   JointMove move_;
   JointMoveOutput move_output_{};
@@ -188,11 +191,12 @@ class Controller {
   bool has_goal_{false};
   Eigen::Isometry3d actuated_last_;  // X_a of the last tick: the frame the wrench is rotated by
   Eigen::Vector3d contact_zero_{Eigen::Vector3d::Zero()};  // X_s when following began [m]
-  JointVector q_hold_{JointVector::Zero()};     // joints of the last captured measurement
-  JointVector goal_hold_{JointVector::Zero()};  // the last captured measurement γ'
-  JointVector q_goal_{JointVector::Zero()};     // last goal's joints: step reference and IK seed
-  JointVector q_anchor_{JointVector::Zero()};   // joints when following began: the law's origin
-  JointVector goal_{JointVector::Zero()};       // last goal γ
+  JointVector q_hold_{JointVector::Zero()};       // joints of the last captured measurement
+  JointVector goal_hold_{JointVector::Zero()};    // the last captured measurement γ'
+  JointVector q_goal_{JointVector::Zero()};       // last goal's joints: step reference and IK seed
+  JointVector q_anchor_{JointVector::Zero()};     // joints when following began: the law's origin
+  JointVector q_reference_{JointVector::Zero()};  // last goal's y_r: the follow path's step origin
+  JointVector goal_{JointVector::Zero()};         // last goal γ
 };
 
 }  // namespace teleop::core

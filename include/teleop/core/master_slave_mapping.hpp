@@ -30,6 +30,10 @@ enum MappingFlag : std::uint8_t {
   kMappingReanchored = 1U << 2U,        ///< the anchors were taken this tick
   kMappingStepLimited = 1U << 3U,       ///< the step limit shortened the move
   kMappingWorkspaceLimited = 1U << 4U,  ///< the box clamped the target
+  kMappingDisabled = 1U << 5U,          ///< the master's or the operator's enable is off: holds
+  /// Set by the controller, not the mapping: the joints' step toward the target was shortened to
+  /// what the velocity and step guards allow (the target is further than a tick away).
+  kMappingJointSpeedLimited = 1U << 6U,
 };
 
 struct MappingInput {

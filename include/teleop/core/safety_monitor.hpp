@@ -34,6 +34,12 @@ struct SafetyParams {
   double velocity_limit_scale{1.0};    ///< fraction of the URDF velocity limit allowed
 };
 
+/// The largest change per tick the velocity guard allows each joint: the URDF speed ×
+/// velocity_limit_scale × Δt [rad] (infinite for a model built without a speed limit).
+[[nodiscard]] JointVector velocity_guard_steps(const SafetyParams& params,
+                                               const std::array<JointLimits, kJointCount>& limits,
+                                               double dt_s) noexcept;
+
 class SafetyMonitor {
  public:
   SafetyMonitor(const SafetyParams& params, const std::array<JointLimits, kJointCount>& limits,
