@@ -7,7 +7,8 @@ void visit_controller(ConfigVisitor& v, ControllerConfig& c) {
           {.unit = "rad", .doc = "joint angles of the home pose the reference is added to"});
   v.number("max_joint_step_rad", c.max_joint_step_rad,
            {.unit = "rad",
-            .doc = "largest joint change in one tick; more is a fault (step_too_large)",
+            .doc = "largest joint change in one tick; more is a fault (step_too_large); "
+                   "following moves at most 0.9 x this (and x the URDF speed)",
             .min = 0.0,
             .max = 1.0,
             .min_exclusive = true});

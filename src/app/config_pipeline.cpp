@@ -61,6 +61,10 @@ void visit_master(ConfigVisitor& v, MasterConfig& c) {
            {.doc = "CSV: time_s,x_m,y_m,z_m,qx,qy,qz,qw,clutch[,buttons]; relative to the working "
                    "directory"});
   });
+  v.boolean("require_enable", c.require_enable,
+            {.doc = "the slave follows only while the master's enable (deadman) button is "
+                    "pressed: udp bit 1, dds buttons[1], replay buttons bit 1 (the reference has "
+                    "none: always enabled); false: the button is not looked at"});
   v.number(
       "max_age_s", c.max_age_s,
       {.unit = "s",

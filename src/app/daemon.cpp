@@ -174,6 +174,7 @@ Daemon::Daemon(CommandLine cli, LoadedConfig config)
   tick.autostart = c.controller.autostart;
   tick.stop_on_fault = cli_.fast;
   tick.max_consecutive_hw_errors = c.safety.max_consecutive_hw_errors;
+  tick.require_master_enable = c.master.require_enable;
   tick_ = std::make_unique<TeleopTick>(*controller_, *hardware_, log_.get(), tick,
                                        &detail::stop_signal_count());
   tick_->set_master(master_.get());

@@ -78,6 +78,7 @@ std::vector<core::MasterSample> read_replay_csv(std::istream& in, const std::str
     s.pose.linear() = q.normalized().toRotationMatrix();
     s.clutch = v[8] != 0.0;
     s.buttons = v.size() == 10 ? static_cast<std::uint32_t>(v[9]) : 0U;
+    s.enabled = (s.buttons & core::kMasterButtonEnable) != 0;
     s.valid = true;
     samples.push_back(s);
   }

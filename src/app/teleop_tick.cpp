@@ -85,12 +85,13 @@ void TeleopTick::read_master() noexcept {
     master_sample_.stamp_s = input_.time_s;
     master_sample_.valid = true;
   }
-  // The operator's disable or clutch acts as the master's clutch; mixed into a copy, so that a
-  // source that leaves its sample untouched between updates never keeps it pressed.
+  // The operator's enable is AND-ed with the master's (when it counts), the operator's clutch
+  // OR-ed with the master's; mixed into a copy, so that a source that leaves its sample
+  // untouched between updates never keeps either.
   input_.master = master_sample_;
-  const bool operator_holds = operator_clutch_.load(std::memory_order_acquire) ||
-                              !operator_enabled_.load(std::memory_order_acquire);
-  input_.master.clutch = input_.master.clutch || operator_holds;
+  const bool master_enabled = !options_.require_master_enable || master_sample_.enabled;
+  input_.master.enabled = master_enabled && operator_enabled_.load(std::memory_order_acquire);
+  input_.master.clutch = input_.master.clutch || operator_clutch_.load(std::memory_order_acquire);
 }
 
 void TeleopTick::acknowledge(bool accepted) noexcept {

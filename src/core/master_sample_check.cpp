@@ -112,6 +112,7 @@ MasterReject MasterSampleCheck::update(const RawMasterSample& raw, double receiv
   out.pose.linear() = last_orientation_.toRotationMatrix();
   out.clutch = raw.clutch;
   out.buttons = raw.buttons;
+  out.enabled = (raw.buttons & kMasterButtonEnable) != 0;
   out.valid = true;
   return reason;
 }

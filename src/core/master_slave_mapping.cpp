@@ -32,6 +32,12 @@ void MasterSlaveMapping::update(const MappingInput& input, MappingOutput& output
     output.base_T_target = target_;
     return;
   }
+  if (!input.master.enabled) {
+    anchored_ = false;  // pressed again, both sides re-anchor where they are, as after a clutch
+    output.flags = kMappingDisabled;
+    output.base_T_target = target_;
+    return;
+  }
   if (input.master.clutch) {
     anchored_ = false;  // released, both sides re-anchor where they are
     output.flags = kMappingClutched;

@@ -20,6 +20,7 @@ void ReferenceMaster::read(double time_s, MasterSample& sample) noexcept {
   // The same signal read as a joint displacement (master.space: joint), in its own unit.
   sample.joint_rad = signal_.value(time_s);
   sample.clutch = false;
+  sample.enabled = true;  // no enable button: always enabled
   sample.buttons = 0;
   sample.valid = true;
 }

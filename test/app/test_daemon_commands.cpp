@@ -95,7 +95,9 @@ TEST_F(CommandsTest, DisableAndClutchHoldTheTargetAndReleaseReanchors) {
   int reanchored_after_release = 0;
   for (const io::TelemetrySample& s : samples()) {
     if (s.tick > disabled && s.tick < released) {
-      EXPECT_TRUE((s.mapping_flags & core::kMappingClutched) != 0) << s.tick;
+      // Disabled, then clutched as well, then clutched alone: held all the while.
+      EXPECT_TRUE((s.mapping_flags & (core::kMappingDisabled | core::kMappingClutched)) != 0)
+          << s.tick;
       ++held;
     }
     if (s.tick >= released && (s.mapping_flags & core::kMappingReanchored) != 0) {

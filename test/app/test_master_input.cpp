@@ -26,9 +26,14 @@ TEST(ReplayCsv, ReadsPosesClutchAndButtons) {
       "# a recording\n"
       "time_s,x_m,y_m,z_m,qx,qy,qz,qw,clutch,buttons\n"
       "0,0.1,0,0,0,0,0,1,0,0\n"
-      "0.5,0.2,0,0,0,0,0.7071067811865476,0.7071067811865476,1,5\n");
+      "0.5,0.2,0,0,0,0,0.7071067811865476,0.7071067811865476,1,5\n"
+      "0.7,0.2,0,0,0,0,0,1,0,6\n");
   const auto s = read_replay_csv(in, "rec.csv");
-  ASSERT_EQ(s.size(), 2U);
+  ASSERT_EQ(s.size(), 3U);
+  // The enable (deadman) button is bit 1 of the buttons: released in 0 and 5, pressed in 6.
+  EXPECT_FALSE(s[0].enabled);
+  EXPECT_FALSE(s[1].enabled);
+  EXPECT_TRUE(s[2].enabled);
   EXPECT_EQ(s[1].stamp_s, 0.5);
   EXPECT_EQ(s[1].pose.translation().x(), 0.2);
   EXPECT_NEAR(Eigen::AngleAxisd(s[1].pose.linear()).angle(), M_PI / 2.0, 1e-12);

@@ -192,6 +192,62 @@ TEST_P(FailedFirstReads, NothingIsWrittenUntilAReadSucceeds) {
 
 INSTANTIATE_TEST_SUITE_P(Autostart, FailedFirstReads, ::testing::Bool());
 
+// A master whose enable (deadman) button the test presses and releases; the pose is the sine.
+class ButtonedMaster final : public core::MasterSource {
+ public:
+  explicit ButtonedMaster(const core::ReferenceParams& r) : reference_(r) {}
+  void read(double time_s, core::MasterSample& sample) noexcept override {
+    reference_.read(time_s, sample);
+    sample.enabled = enabled;
+  }
+  bool enabled{true};
+
+ private:
+  core::ReferenceMaster reference_;
+};
+
+// master.require_enable: released, the slave holds (flag disabled) while the master moves on;
+// pressed again, the mapping re-anchors and nothing jumps. Without the key the button is ignored.
+class MasterEnable : public TeleopTickTest, public ::testing::WithParamInterface<bool> {};
+
+TEST_P(MasterEnable, AReleasedEnableHoldsTheSlaveOnlyWhenItCounts) {
+  const bool required = GetParam();
+  TickOptions options;
+  options.require_master_enable = required;
+  make(options);
+  ButtonedMaster master(reference_);
+  tick_->set_master(&master);
+  run(1);
+  run_while(State::kHoming);
+  ASSERT_EQ(tick_->state(), State::kFollowing);
+  run(1000);  // the sine moves the master 2.5 mm/s
+  master.enabled = false;
+  run(1);
+  const JointVector held = motors_.last.goal_position_rad;
+  const bool disabled_flag = (tick_->last_output().mapping_flags & core::kMappingDisabled) != 0;
+  EXPECT_EQ(disabled_flag, required);
+  if (required) {
+    expect_holds(State::kFollowing, 500);
+  } else {
+    run(500);
+    EXPECT_GT((motors_.last.goal_position_rad - held).cwiseAbs().maxCoeff(), 1e-4);
+  }
+  const JointVector before = motors_.last.goal_position_rad;
+  master.enabled = true;
+  run(1);
+  const std::uint8_t flags = tick_->last_output().mapping_flags;
+  EXPECT_EQ((flags & core::kMappingReanchored) != 0, required);
+  // Pressed again: the first goal is where the slave stood, and following goes on from there.
+  if (required) {
+    EXPECT_EQ(motors_.last.goal_position_rad, before);
+  }
+  run(500);
+  EXPECT_EQ(tick_->state(), State::kFollowing);
+  EXPECT_GT((motors_.last.goal_position_rad - before).cwiseAbs().maxCoeff(), 1e-4);
+}
+
+INSTANTIATE_TEST_SUITE_P(RequireEnable, MasterEnable, ::testing::Bool());
+
 TEST_F(TeleopTickTest, HomeRequestMovesHomeThenHoldsInReady) {
   make(manual());
   run(10);

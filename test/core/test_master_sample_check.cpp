@@ -78,10 +78,30 @@ TEST(MasterSampleCheck, AcceptedSampleCarriesTheNormalisedPoseAndButtons) {
   EXPECT_TRUE(out.valid);
   EXPECT_TRUE(out.clutch);
   EXPECT_EQ(out.buttons, 0x5U);
+  EXPECT_FALSE(out.enabled);  // bit 1, the enable button, is not pressed in 0x5
   EXPECT_EQ(out.stamp_s, 2.0);
   EXPECT_EQ(out.pose.translation(), Eigen::Vector3d(0.01, 0.0, 0.0));
   EXPECT_TRUE(rotation_is_proper(out.pose.linear()));
   EXPECT_TRUE(out.pose.linear().isApprox(q.toRotationMatrix(), kRotationTol));
+}
+
+// MasterSample's default is enabled (a source without the button): a sample the check accepts
+// says what the master's bit 1 says, either way, and a refused one changes nothing.
+TEST(MasterSampleCheck, TheEnableBitBecomesTheSamplesEnable) {
+  MasterSampleCheck check(params());
+  MasterSample out;
+  RawMasterSample r = raw_at(1.0, 0.0);
+  r.buttons = kMasterButtonEnable;
+  ASSERT_EQ(check.update(r, 1.0, out), MasterReject::kNone);
+  EXPECT_TRUE(out.enabled);
+  r = raw_at(1.1, 0.0);
+  r.buttons = 0;
+  ASSERT_EQ(check.update(r, 1.1, out), MasterReject::kNone);
+  EXPECT_FALSE(out.enabled);
+  r = raw_at(1.08, 0.0);  // out of order: refused, out untouched
+  r.buttons = kMasterButtonEnable;
+  ASSERT_EQ(check.update(r, 1.1, out), MasterReject::kOutOfOrder);
+  EXPECT_FALSE(out.enabled);
 }
 
 TEST(MasterSampleCheck, TheJumpAllowanceGrowsWithTimeSoARealMoveIsTakenLater) {

@@ -69,23 +69,29 @@ TEST(MasterSlaveMapping, ScalesAndRegistersTheMastersIncrement) {
   EXPECT_NEAR((out.base_T_target.linear() - want).norm(), 0.0, kTol);
 }
 
-TEST(MasterSlaveMapping, ClutchHoldsTheSlaveAndReleaseReanchorsWithoutAJump) {
-  MasterSlaveMapping m(unlimited());
-  m.reset(slave_home());
-  MappingOutput out;
-  m.update(at({0, 0, 0}), out);
-  m.update(at({0.01, 0, 0}), out);
-  const Eigen::Vector3d held = out.base_T_target.translation();
-  for (int k = 1; k <= 10; ++k) {
-    m.update(at({0.01 + 0.01 * k, 0, 0}, Eigen::Matrix3d::Identity(), true), out);
-    EXPECT_TRUE((out.flags & kMappingClutched) != 0);
-    EXPECT_EQ(out.base_T_target.translation(), held);
+// The clutch pressed and the enable (deadman) button released hold the slave the same way.
+TEST(MasterSlaveMapping, ClutchOrDisableHoldsTheSlaveAndReleaseReanchorsWithoutAJump) {
+  for (const bool by_enable : {false, true}) {
+    MasterSlaveMapping m(unlimited());
+    m.reset(slave_home());
+    MappingOutput out;
+    m.update(at({0, 0, 0}), out);
+    m.update(at({0.01, 0, 0}), out);
+    const Eigen::Vector3d held = out.base_T_target.translation();
+    for (int k = 1; k <= 10; ++k) {
+      MappingInput in = at({0.01 + 0.01 * k, 0, 0}, Eigen::Matrix3d::Identity(), !by_enable);
+      in.master.enabled = !by_enable;
+      m.update(in, out);
+      EXPECT_EQ(out.flags, by_enable ? kMappingDisabled : kMappingClutched) << by_enable;
+      EXPECT_EQ(out.base_T_target.translation(), held);
+    }
+    m.update(at({0.11, 0, 0}), out);  // released far away: no jump
+    EXPECT_NEAR((out.base_T_target.translation() - held).norm(), 0.0, kTol);
+    EXPECT_TRUE((out.flags & kMappingReanchored) != 0);
+    m.update(at({0.12, 0, 0}), out);  // and the increments count from there
+    EXPECT_NEAR((out.base_T_target.translation() - held - Eigen::Vector3d(0.01, 0, 0)).norm(), 0.0,
+                kTol);
   }
-  m.update(at({0.11, 0, 0}), out);  // released far away: no jump
-  EXPECT_NEAR((out.base_T_target.translation() - held).norm(), 0.0, kTol);
-  m.update(at({0.12, 0, 0}), out);  // and the increments count from there
-  EXPECT_NEAR((out.base_T_target.translation() - held - Eigen::Vector3d(0.01, 0, 0)).norm(), 0.0,
-              kTol);
 }
 
 TEST(MasterSlaveMapping, AChangeOfScaleReanchors) {

@@ -24,8 +24,10 @@ TEST(ReferenceMaster, MovesTheMasterAlongOrAboutItsAxis) {
   const double peak = std::numbers::pi;  // ω·t = π/2
   ReferenceMaster translation(p);
   MasterSample s;
+  s.enabled = false;  // whatever the sample held before
   translation.read(peak, s);
   EXPECT_TRUE(s.valid);
+  EXPECT_TRUE(s.enabled);  // the generator has no enable button: always enabled
   EXPECT_EQ(s.stamp_s, peak);
   EXPECT_NEAR((s.pose.translation() - Eigen::Vector3d(0, 0, -0.005)).norm(), 0.0, kTol);
   EXPECT_TRUE(s.pose.linear().isIdentity(0.0));

@@ -101,25 +101,28 @@ TEST_F(DdsMasterSourceTest, EveryKindOfBadPoseIsRefusedAndCountedByReason) {
   EXPECT_DOUBLE_EQ(s.pose.translation().x(), 0.0);  // nothing refused reached read()
 }
 
-TEST_F(DdsMasterSourceTest, ButtonsCarryTheClutchAndAnEmptyJoyIsMalformed) {
+TEST_F(DdsMasterSourceTest, ButtonsCarryTheClutchAndEnableAndAnEmptyJoyIsMalformed) {
   io::dds::Participant peer_participant(test_options());
   MasterPeer peer(peer_participant);
   ASSERT_TRUE(wait_until([&] { return peer.matched(); }));
   peer.pose_now({0.0, 0.0, 0.0});
   ASSERT_TRUE(reads_position(0.0));
+  core::MasterSample before;
+  source.read(1.0, before);
+  EXPECT_FALSE(before.enabled);  // no Joy heard yet: the enable button is not pressed
   peer.buttons({1, 1, 0});
   ASSERT_TRUE(wait_until([&] {
     core::MasterSample s;
     source.read(1.0, s);
-    return s.clutch && s.buttons == 0b011U;
+    return s.clutch && s.enabled && s.buttons == 0b011U;
   }));
   peer.buttons({});
   ASSERT_TRUE(wait_until([&] { return source.counts().malformed == 1U; }));
-  peer.buttons({0, 1});
+  peer.buttons({1, 0});
   ASSERT_TRUE(wait_until([&] {
     core::MasterSample s;
     source.read(1.0, s);
-    return !s.clutch && s.buttons == 0b10U;
+    return s.clutch && !s.enabled && s.buttons == 0b01U;
   }));
   EXPECT_EQ(source.counts().buttons, 2U);
 }

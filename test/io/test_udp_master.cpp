@@ -152,10 +152,11 @@ TEST(UdpMaster, TheNewestGoodSampleWinsAndARestartedSenderIsTakenAgain) {
   core::MasterSample s;
   master.read(0.0, s);
   EXPECT_DOUBLE_EQ(s.pose.translation().x(), 20e-4);
+  EXPECT_FALSE(s.enabled);  // bit 1 not sent: the enable button is released
 
   MasterDatagram restarted = datagram(1, 30e-4);  // sequence from 1 again, a new session
   restarted.session = 43;
-  restarted.buttons = kButtonClutch | 0x10U;
+  restarted.buttons = kButtonClutch | kButtonEnable | 0x10U;
   sender.send(restarted);
   const UdpMasterCounts c = wait_for_datagrams(master, 21);
   EXPECT_EQ(c.sessions, 2U);
@@ -163,7 +164,8 @@ TEST(UdpMaster, TheNewestGoodSampleWinsAndARestartedSenderIsTakenAgain) {
   master.read(0.0, s);
   EXPECT_DOUBLE_EQ(s.pose.translation().x(), 30e-4);
   EXPECT_TRUE(s.clutch);
-  EXPECT_EQ(s.buttons, kButtonClutch | 0x10U);
+  EXPECT_TRUE(s.enabled);
+  EXPECT_EQ(s.buttons, kButtonClutch | kButtonEnable | 0x10U);
 }
 
 TEST(UdpMaster, ASilentSenderLeavesTheSampleAgeing) {

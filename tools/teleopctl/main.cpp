@@ -174,7 +174,8 @@ int main(int argc, char** argv) {
                        "hold the clutch pressed (rt/teleop/master_buttons buttons[0]): the slave "
                        "holds");
   master_cmd->add_flag("--enable", master.enable,
-                       "hold the enable pressed (rt/teleop/master_buttons buttons[1])");
+                       "hold the enable pressed (rt/teleop/master_buttons buttons[1]): with "
+                       "master.require_enable the slave follows only with it");
 
   try {
     app.parse(argc, argv);

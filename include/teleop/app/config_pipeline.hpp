@@ -25,6 +25,8 @@ struct MasterConfig {
   std::uint16_t udp_port{io::udp::kDefaultMasterPort};     ///< udp: UDP port
   core::MasterSpace space{core::MasterSpace::kCartesian};  ///< cartesian | joint
   int joint{1};  ///< joint space: the driven joint, 1 … 6 (the reference's value in rad)
+  /// The slave follows only while the master's enable (deadman) button is pressed.
+  bool require_enable{false};
 };
 
 /// Table II's k_i for its two rows.

@@ -3,8 +3,8 @@
 // reader. The format, one sample a row after a header line:
 //   time_s,x_m,y_m,z_m,qx,qy,qz,qw,clutch[,buttons]
 // time from 0 and increasing [s], the master's position [m] and a unit quaternion, clutch 0/1,
-// buttons an optional unsigned bit mask; '#' lines are comments. The UDP master (master.source:
-// udp) is built here too; master_section.cpp reports its counters.
+// buttons an optional unsigned bit mask (bit 1: the enable button); '#' lines are comments. The UDP
+// master (master.source: udp) is built here too; master_section.cpp reports its counters.
 
 #include <functional>
 #include <istream>

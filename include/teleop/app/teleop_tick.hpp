@@ -54,6 +54,8 @@ struct TickOptions {
   bool stop_on_fault{false};          ///< end the run when a fault latches (--fast)
   /// failed reads/writes in a row that latch a fault
   int max_consecutive_hw_errors{SafetyConfig{}.max_consecutive_hw_errors};
+  /// The master's enable button counts (master.require_enable); otherwise it is not looked at.
+  bool require_master_enable{MasterConfig{}.require_enable};
 };
 
 class TeleopTick final : public TickHandler {
@@ -78,8 +80,9 @@ class TeleopTick final : public TickHandler {
   /// From one thread at a time (the command handler): live gains, applied at the next tick
   /// boundary; gains_applied() then returns their sequence.
   void request_retune(const core::LiveGains& gains) noexcept { gains_.publish(gains); }
-  /// The operator's enable and clutch (any thread), combined with the master's own clutch: the
-  /// mapping holds while disabled or clutched and re-anchors when both are released.
+  /// The operator's enable and clutch (any thread), combined with the master's own (enable
+  /// AND-ed, clutch OR-ed): the mapping holds while disabled or clutched and re-anchors when
+  /// both are released.
   void set_operator_enabled(bool enabled) noexcept {
     operator_enabled_.store(enabled, std::memory_order_release);
   }

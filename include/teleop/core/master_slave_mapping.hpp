@@ -3,7 +3,8 @@
 //   P′ = P′₀ + s_p·R_reg·(P − P₀),   R′ = (R_reg·ΔR_s·R_regᵀ)·R′₀,   ΔR = R·R₀ᵀ,
 // ΔR_s the master's rotation since the anchor with its rotation vector scaled by s_r. The anchors
 // (P₀, R₀ on the master, P′₀, R′₀ on the slave) are taken on enable, on a clutch release and on a
-// change of scale, so none of them makes the slave jump. Then a per-tick step limit and a
+// change of scale, so none of them makes the slave jump. While the master is not enabled (its
+// deadman released) or clutched the target holds. Then a per-tick step limit and a
 // workspace box bound the target X_s.
 
 #include <cstdint>

@@ -9,11 +9,19 @@
 
 namespace teleop::core {
 
+/// The buttons every master reports the same way (the UDP datagram's bits, the DDS Joy's
+/// buttons[i], a replay recording's mask).
+inline constexpr std::uint32_t kMasterButtonClutch = 1U << 0U;  ///< bit 0: the clutch
+inline constexpr std::uint32_t kMasterButtonEnable = 1U << 1U;  ///< bit 1: enable (deadman)
+
 /// One master sample X_m.
 struct MasterSample {
   double stamp_s{0.0};  ///< when the sample was taken, on the controller's clock [s]
   Eigen::Isometry3d pose{Eigen::Isometry3d::Identity()};  ///< master pose in its own frame
-  bool clutch{false};        ///< clutch pressed: the slave holds while it is
+  bool clutch{false};  ///< clutch pressed: the slave holds while it is
+  /// The master's enable (deadman) button pressed: the slave holds while it is not. A source
+  /// without one (the reference generator) reports true.
+  bool enabled{true};
   std::uint32_t buttons{0};  ///< other buttons, bit i = button i (pass-through)
   double joint_rad{0.0};     ///< joint-space drive: the driven joint's displacement [rad]
   bool valid{false};         ///< false until the source has produced a sample

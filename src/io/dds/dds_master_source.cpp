@@ -103,7 +103,8 @@ bool DdsMasterSource::take_buttons() noexcept {
         for (std::uint32_t b = 0; b < msg.buttons._length; ++b) {
           if (msg.buttons._buffer[b] != 0) bits |= 1U << b;
         }
-        latest_.sample.clutch = (bits & 1U) != 0;
+        latest_.sample.clutch = (bits & core::kMasterButtonClutch) != 0;
+        latest_.sample.enabled = (bits & core::kMasterButtonEnable) != 0;
         latest_.sample.buttons = bits;
         ++buttons_taken_;
         changed = true;

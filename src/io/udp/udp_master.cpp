@@ -13,6 +13,10 @@
 namespace teleop::io::udp {
 namespace {
 
+// The datagram's button bits are every master's (the check reads the enable bit from them).
+static_assert(kButtonClutch == core::kMasterButtonClutch &&
+              kButtonEnable == core::kMasterButtonEnable);
+
 // How often the receive thread looks at the stop flag while the socket is quiet.
 constexpr int kPollTimeoutMs = 50;
 // Room for any datagram up to a typical MTU; MSG_TRUNC reports a longer one's true size.
