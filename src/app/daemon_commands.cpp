@@ -115,9 +115,20 @@ io::CommandReply DaemonCommands::clear_fault() {
   if (tick_.published_state() != State::kFault) {
     return reply(false, "clear refused: no fault to clear (state " + state_text(tick_) + ")");
   }
-  // Off the loop thread while the loop holds in fault: a failed read or write meanwhile only
-  // counts against a fault already latched.
+  // Off the loop thread, with the loop off the devices: a driver's recover() (stopping its bus
+  // thread, rebooting motors) must not race the loop's read() and write(). On release the loop
+  // holds where it then finds the motors.
+  tick_.request_device_release(true);
+  if (!detail::wait_until([&] { return tick_.devices_released(); }, timeout_s_)) {
+    tick_.request_device_release(false);
+    return reply(false,
+                 "clear refused: the loop did not release the devices within the command "
+                 "timeout; state " +
+                     state_text(tick_));
+  }
   const hw::RecoverResult recovered = hardware_.recover();
+  tick_.request_device_release(false);
+  (void)detail::wait_until([&] { return !tick_.devices_released(); }, timeout_s_);
   if (recovered == hw::RecoverResult::kFailed) {
     return reply(false,
                  "clear refused: the hardware's recover() failed; state " + state_text(tick_));

@@ -183,6 +183,20 @@ void TeleopTick::enter_state_mode(double time_s) noexcept {
   if (entered) mode_state_ = s;
 }
 
+void TeleopTick::follow_release_request() noexcept {
+  const bool release = release_request_.load(std::memory_order_acquire);
+  if (release == released_) return;
+  released_ = release;
+  if (!release) {
+    // What the motors did meanwhile is unknown, and a re-activated motor's goal is its present
+    // position: nothing is sent until a good reading, which is then held as a first goal.
+    controller_.forget_goal();
+    has_measurement_ = false;
+  }
+  // Every device call of the earlier ticks happens before this store (release ordering).
+  devices_released_.store(released_, std::memory_order_release);
+}
+
 void TeleopTick::react(core::ControllerStatus status, std::uint64_t tick, double time_s) noexcept {
   const State s = machine_.state();
   if (s != State::kReady && s != State::kHoming && s != State::kFollowing) return;
@@ -200,10 +214,15 @@ void TeleopTick::react(core::ControllerStatus status, std::uint64_t tick, double
 TickAction TeleopTick::on_tick(std::uint64_t tick, double time_s) noexcept {
   const auto started = std::chrono::steady_clock::now();
 
-  const hw::HwResult motor_read = hardware_.motors->read(motor_state_);
-  count(motor_read, motor_read_, FaultKind::kMotorRead, tick, time_s);
-  const hw::HwResult ft_read = hardware_.ft->read(ft_reading_);
-  count(ft_read, ft_read_, FaultKind::kFtRead, tick, time_s);
+  follow_release_request();
+  hw::HwResult motor_read = hw::HwResult::kNotActive;
+  hw::HwResult ft_read = hw::HwResult::kNotActive;
+  if (!released_) {  // released: not read, and not counted as failed either
+    motor_read = hardware_.motors->read(motor_state_);
+    count(motor_read, motor_read_, FaultKind::kMotorRead, tick, time_s);
+    ft_read = hardware_.ft->read(ft_reading_);
+    count(ft_read, ft_read_, FaultKind::kFtRead, tick, time_s);
+  }
   // Only a good, finite reading is a measurement to hold or to move from; a non-finite one
   // still reaches the controller, which refuses it (invalid_input).
   const bool read_ok = motor_read == hw::HwResult::kOk;
@@ -227,7 +246,7 @@ TickAction TeleopTick::on_tick(std::uint64_t tick, double time_s) noexcept {
   input_.wrench_fresh = ft_read == hw::HwResult::kOk && ft_reading_.fresh;
   // The adaptive law's feedback; a failed read leaves the joints on their references this tick
   // (the log's adaptive_active shows it).
-  input_.output_valid = hardware_.output_encoder != nullptr &&
+  input_.output_valid = !released_ && hardware_.output_encoder != nullptr &&
                         hardware_.output_encoder->read(encoder_reading_) == hw::HwResult::kOk;
   input_.output_position_rad = encoder_reading_.joint_position_rad;
   read_master();
@@ -235,8 +254,9 @@ TickAction TeleopTick::on_tick(std::uint64_t tick, double time_s) noexcept {
   react(status, tick, time_s);
 
   // The controller's output is a complete command: outside following and homing (and on any
-  // refused step) it is the held goal. Before the first good read there is none to send.
-  if (status != core::ControllerStatus::kNoGoal) {
+  // refused step) it is the held goal. Before the first good read there is none to send (nor
+  // after a release, until the next good read); while released nothing is written.
+  if (status != core::ControllerStatus::kNoGoal && !released_) {
     command_.goal_position_rad = output_.motor_goal_rad;
     command_.profile_velocity_rad_s = output_.profile_velocity_rad_s;
     command_.profile_acceleration_rad_s2 = output_.profile_acceleration_rad_s2;

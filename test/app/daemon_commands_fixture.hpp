@@ -6,6 +6,7 @@
 // assert a time.
 
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -68,6 +69,7 @@ class CommandsTest : public ::testing::Test {
     controller_ = std::make_unique<core::Controller>(model_, c.controller_params());
     master_ = make_master(loaded_);
     hardware_ = make_hardware(c, model_);
+    if (adapt_hardware_) adapt_hardware_(*hardware_);
     hardware_->start();
     log_ = std::make_unique<io::TelemetryLog>("", [this](const io::TelemetrySample& s) {
       const std::lock_guard lock(samples_mutex_);
@@ -132,6 +134,8 @@ class CommandsTest : public ::testing::Test {
   core::KinematicModel model_;
   std::unique_ptr<core::Controller> controller_;
   std::unique_ptr<core::MasterSource> master_;
+  /// A device a test puts in front of the hardware's motors (adapt_hardware_); outlives them.
+  std::unique_ptr<hw::MotorSet> front_motors_;
   std::unique_ptr<Hardware> hardware_;
   std::unique_ptr<io::TelemetryLog> log_;
   std::unique_ptr<TeleopTick> tick_;
@@ -140,6 +144,8 @@ class CommandsTest : public ::testing::Test {
   std::mutex samples_mutex_;
   std::vector<io::TelemetrySample> samples_;
   std::uint64_t id_{0};
+  /// Called on the hardware before it starts (a test puts a device of its own in front).
+  std::function<void(Hardware&)> adapt_hardware_;
 };
 
 }  // namespace teleop::app::commands_test

@@ -2,6 +2,9 @@
 // answered after the loop took it. handle() is called from the test's thread, as a transport's.
 
 #include <algorithm>
+#include <atomic>
+#include <memory>
+#include <thread>
 
 #include "daemon_commands_fixture.hpp"
 
@@ -71,6 +74,84 @@ TEST_F(CommandsTest, AFaultRefusesStartNamingItAndClearRecoversToReady) {
   // No autostart after a fault: the arm stays in ready until started.
   run_ticks(100);
   EXPECT_EQ(tick_->published_state(), State::kReady);
+}
+
+/// The simulated motors behind a recover() that acts as a DYNAMIXEL's does: it uses the devices
+/// from the command thread for a while (a reboot), and the rebooted motor comes back away from
+/// the goal it held (joint 2's motor reads, and is driven, kSag further on than the plant's, as
+/// if gravity had moved it with torque off). It counts the loop's read() and write() calls that
+/// land while it runs.
+class RebootingMotors final : public hw::MotorSet {
+ public:
+  static constexpr double kSag = 0.05;  ///< how far the rebooted motor came back away [rad]
+
+  explicit RebootingMotors(hw::MotorSet& inner) : inner_(inner) {}
+  void configure() override { inner_.configure(); }
+  void activate() override { inner_.activate(); }
+  void deactivate() noexcept override { inner_.deactivate(); }
+  hw::HwResult read(hw::MotorState& state) noexcept override {
+    calls_.fetch_add(1);
+    const hw::HwResult r = inner_.read(state);
+    state.position_rad[1] += offset();
+    return r;
+  }
+  hw::HwResult write(const hw::MotorCommand& command) noexcept override {
+    calls_.fetch_add(1);
+    hw::MotorCommand shifted = command;
+    shifted.goal_position_rad[1] -= offset();
+    return inner_.write(shifted);
+  }
+  hw::RecoverResult recover() noexcept override {
+    const int before = calls_.load();
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the reboot
+    sagged_.store(true);
+    calls_during_recover_ = calls_.load() - before;
+    return hw::RecoverResult::kRecovered;
+  }
+  [[nodiscard]] int calls_during_recover() const { return calls_during_recover_; }
+
+ private:
+  [[nodiscard]] double offset() const { return sagged_.load() ? kSag : 0.0; }
+
+  hw::MotorSet& inner_;
+  std::atomic<int> calls_{0};
+  std::atomic<bool> sagged_{false};
+  int calls_during_recover_{-1};
+};
+
+// The error step runs with the loop off the devices, and afterwards the loop holds where the
+// motors are: a motor that came back elsewhere is not driven back to the goal held before.
+TEST_F(CommandsTest, ClearRecoversWithTheLoopOffTheDevicesAndHoldsWhereTheMotorsCameBack) {
+  RebootingMotors* rebooting = nullptr;
+  adapt_hardware_ = [&](Hardware& h) {
+    auto motors = std::make_unique<RebootingMotors>(*h.motors);
+    rebooting = motors.get();
+    h.motors = rebooting;
+    front_motors_ = std::move(motors);
+  };
+  start(/*autostart=*/true);
+  ASSERT_TRUE(wait_for_state(State::kFollowing));
+  run_ticks(100);
+  ASSERT_TRUE(send(CommandKind::kSet, "safety.force_limit_N", "0.2").accepted);
+  ASSERT_TRUE(wait_for_state(State::kFault));
+  run_ticks(50);
+  const double held_before = samples().back().motor_goal_rad[1];
+
+  const io::CommandReply r = send(CommandKind::kClearFault);
+  EXPECT_TRUE(r.accepted) << r.message;
+  EXPECT_EQ(r.message,
+            "clear: fault (force_limit) cleared, hardware recovered; state ready (start to follow "
+            "again)");
+  EXPECT_EQ(rebooting->calls_during_recover(), 0) << "the loop used the motors during recover()";
+  run_ticks(200);
+  stop_loop();
+  const io::TelemetrySample last = samples().back();
+  constexpr double kHoldTolerance = 0.005;  // [rad] the servo's settling, far below the sag
+  EXPECT_NEAR(last.motor_goal_rad[1], last.motor_position_rad[1], kHoldTolerance);
+  const double held_after = last.motor_goal_rad[1];
+  EXPECT_NEAR(held_after, held_before + RebootingMotors::kSag, kHoldTolerance)
+      << "the loop drove the rebooted motor back to the goal held before";
+  EXPECT_EQ(last.state, static_cast<std::uint8_t>(State::kReady));
 }
 
 // The operator's disable and clutch hold the target; release re-anchors: no jump either way.

@@ -75,6 +75,16 @@ class TeleopTick final : public TickHandler {
   void request_home() noexcept { home_.store(true, std::memory_order_release); }
   void request_hold() noexcept { hold_.store(true, std::memory_order_release); }
   void request_stop() noexcept { stop_.store(true, std::memory_order_release); }
+  /// From one thread at a time (the error step): while released, the loop calls no device's
+  /// read() or write(), so recover() may use the devices from its own thread; released() says
+  /// when the loop has let go. On withdrawal the loop sends nothing until a good reading, then
+  /// holds where it finds the motors (a rebooted motor is not driven back to the old goal).
+  void request_device_release(bool released) noexcept {
+    release_request_.store(released, std::memory_order_release);
+  }
+  [[nodiscard]] bool devices_released() const noexcept {
+    return devices_released_.load(std::memory_order_acquire);
+  }
   /// From one thread at a time (the command handler): live gains, applied at the next tick
   /// boundary; gains_applied() then returns their sequence.
   void request_retune(const core::LiveGains& gains) noexcept { gains_.publish(gains); }
@@ -149,6 +159,7 @@ class TeleopTick final : public TickHandler {
   void latch(FaultKind kind, std::uint8_t detail, std::uint64_t tick, double time_s) noexcept;
   void handle_requests(bool measured) noexcept;
   void enter_state_mode(double time_s) noexcept;
+  void follow_release_request() noexcept;
   void react(core::ControllerStatus status, std::uint64_t tick, double time_s) noexcept;
   void fill_sample(std::uint64_t tick, double time_s) noexcept;
   void read_master() noexcept;
@@ -171,6 +182,8 @@ class TeleopTick final : public TickHandler {
   std::atomic<bool> hold_{false};
   std::atomic<bool> operator_enabled_{true};
   std::atomic<bool> operator_clutch_{false};
+  std::atomic<bool> release_request_{false};
+  std::atomic<bool> devices_released_{false};
   core::LatestValue<core::LiveGains> gains_;
   core::LiveGains pending_gains_{};  // loop-owned copy of the newest gains
   std::atomic<std::uint64_t> gains_applied_{0};
@@ -186,6 +199,7 @@ class TeleopTick final : public TickHandler {
   bool autostart_pending_{true};               // options.autostart until the first start or fault
   State mode_state_{State::kInit};             // the state whose mode the controller is in
   bool has_measurement_{false};                // a read has succeeded
+  bool released_{false};                       // the devices are released (no read, no write)
   JointVector measured_{JointVector::Zero()};  // the last good present position γ' [rad]
   double following_since_s_{0.0};
   hw::MotorState motor_state_{};

@@ -141,6 +141,13 @@ class Controller {
   /// Follows the master from the last goal: the mapping anchors there, the F/T bias is taken and
   /// X_s there is Eq. 8's contact zero. False (mode unchanged) if there is no goal yet.
   bool follow() noexcept;
+  /// Forgets the last goal, as before the first: nothing is sent until the next hold(), whose
+  /// measurement is then the first goal again. For after the devices were re-activated (a
+  /// recover()): their goal is their present position, and the step guard measures from there.
+  void forget_goal() noexcept {
+    has_goal_ = false;
+    mode_ = ControllerMode::kHold;
+  }
 
   ControllerStatus update(const ControllerInput& input, ControllerOutput& output) noexcept;
   /// Applies live gains between two updates, bumplessly: the impedance keeps its state, the

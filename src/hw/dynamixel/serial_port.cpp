@@ -92,7 +92,10 @@ bool SerialPort::write_all(std::span<const std::uint8_t> bytes, double deadline_
       continue;
     }
     if (n < 0 && errno != EAGAIN && errno != EINTR) return false;
-    if (wait_for(fd_, POLLOUT, deadline_s) <= 0 && monotonic_s() >= deadline_s) return false;
+    // The deadline is checked after a write attempt, never between a wait and the next attempt:
+    // room that opened at the deadline is still used.
+    if (monotonic_s() >= deadline_s) return false;
+    if (wait_for(fd_, POLLOUT, deadline_s) < 0 && errno != EINTR) return false;
   }
   return true;
 }
@@ -102,9 +105,10 @@ long SerialPort::read_some(std::span<std::uint8_t> out, double deadline_s) noexc
     const ssize_t n = ::read(fd_, out.data(), out.size());
     if (n > 0) return static_cast<long>(n);
     if (n < 0 && errno != EAGAIN && errno != EINTR) return -1;
-    const int r = wait_for(fd_, POLLIN, deadline_s);
-    if (r < 0 && errno != EINTR) return -1;
-    if (r == 0 && monotonic_s() >= deadline_s) return 0;
+    // Timed out only after a read that came after the last wait: a reply whose bytes land just
+    // as the deadline passes is read, not left for the next request to trip over.
+    if (monotonic_s() >= deadline_s) return 0;
+    if (wait_for(fd_, POLLIN, deadline_s) < 0 && errno != EINTR) return -1;
   }
 }
 

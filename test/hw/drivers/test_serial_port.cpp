@@ -79,6 +79,18 @@ TEST(SerialPort, ReadTimesOutAtItsDeadline) {
   EXPECT_GE(monotonic_s(), deadline);
 }
 
+TEST(SerialPort, BytesWaitingAtAPassedDeadlineAreReadNotDropped) {
+  // A reply that lands as the deadline passes belongs to this request; reported as a timeout, its
+  // bytes would be left for the next request to trip over.
+  Pty pty;
+  SerialPort port({pty.path(), 4000000, "/nonexistent"});
+  const std::array<std::uint8_t, 3> bytes{0xFF, 0xFF, 0xFD};
+  ASSERT_EQ(::write(pty.master(), bytes.data(), bytes.size()), 3);
+  ::usleep(2000);  // the pty has moved them to the slave side
+  std::array<std::uint8_t, 8> buf{};
+  EXPECT_EQ(port.read_some(buf, monotonic_s() - 1.0), 3);
+}
+
 TEST(SerialPort, IsExclusive) {
   if (::geteuid() == 0) {
     GTEST_SKIP() << "TIOCEXCL does not stop root (CAP_SYS_ADMIN); run as a user to test it";
