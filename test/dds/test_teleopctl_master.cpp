@@ -1,8 +1,9 @@
 // `teleopctl master` as the master station of a teleopd (master.source: dds), both their own
 // processes on the test's domain with the shipped loopback config: the slave's target follows the
 // published sine on its axis and a replay's move, `teleopctl status --once` shows the daemon
-// following a live master, the clutch holds the slave, and without a daemon or with a bad
-// replay file teleopctl master says so and exits non-zero.
+// following a live master, the clutch holds the slave, with master.require_enable only the
+// enable button lets it follow, and without a daemon or with a bad replay file teleopctl master
+// says so and exits non-zero.
 
 #include <algorithm>
 #include <cmath>
@@ -54,9 +55,12 @@ class TargetWatch {
 
 class TeleopctlMasterTest : public ::testing::Test {
  protected:
+  explicit TeleopctlMasterTest(const std::vector<std::string>& daemon_args = dds_daemon_args())
+      : daemon(daemon_args) {}
+
   io::dds::Participant participant{test_options()};
   std::unique_ptr<TargetWatch> target;
-  e2e::Process daemon{dds_daemon_args()};
+  e2e::Process daemon;
 
   void SetUp() override {
     // Following (homed) before the target is watched: homing moves it too.
@@ -112,16 +116,19 @@ TEST_F(TeleopctlMasterTest, TheTargetFollowsTheSineAndStatusShowsALiveMaster) {
   EXPECT_EQ(d.out.find("dds master: 0 poses"), std::string::npos) << d.out;
 }
 
-TEST_F(TeleopctlMasterTest, AReplayMovesTheTargetByItsDisplacementAndTheClutchHolds) {
+// 1 mm along y over 1 s, then still for 1 s: a replay CSV.
+std::string write_ramp() {
   const std::string csv = e2e::make_temp_dir() + "/ramp.csv";
-  {
-    // 1 mm along y over 1 s, then still for 1 s.
-    std::ofstream out(csv);
-    out << "time_s,x_m,y_m,z_m,qx,qy,qz,qw,clutch\n";
-    for (int i = 0; i <= 200; ++i) {
-      out << i * 0.01 << ",0.1," << 0.2 + 0.001 * std::min(1.0, i * 0.01) << ",0.3,0,0,0,1,0\n";
-    }
+  std::ofstream out(csv);
+  out << "time_s,x_m,y_m,z_m,qx,qy,qz,qw,clutch\n";
+  for (int i = 0; i <= 200; ++i) {
+    out << i * 0.01 << ",0.1," << 0.2 + 0.001 * std::min(1.0, i * 0.01) << ",0.3,0,0,0,1,0\n";
   }
+  return csv;
+}
+
+TEST_F(TeleopctlMasterTest, AReplayMovesTheTargetByItsDisplacementAndTheClutchHolds) {
+  const std::string csv = write_ramp();
   const double y0 = target->last()[1];
   const e2e::RunResult r = teleopctl({"master", "--replay", csv}, 30.0);
   EXPECT_EQ(r.exit_code, 0) << r.err;
@@ -138,6 +145,35 @@ TEST_F(TeleopctlMasterTest, AReplayMovesTheTargetByItsDisplacementAndTheClutchHo
   ASSERT_TRUE(wait_until([&] { return target->update(); }));
   EXPECT_NEAR(target->last()[1], y1, 1e-5) << "the slave moved with the clutch held\n"
                                            << held.out << held.err;
+  const e2e::RunResult d = stop_daemon();
+  EXPECT_NE(d.out.find("faults: none"), std::string::npos) << d.out;
+}
+
+// master.require_enable: the master station's enable button (buttons[1]) is the deadman.
+class RequiredEnableTest : public TeleopctlMasterTest {
+ protected:
+  static std::vector<std::string> enable_required() {
+    std::vector<std::string> args = dds_daemon_args();
+    args.insert(args.end() - 2, {"--set", "master.require_enable=true"});
+    return args;
+  }
+  RequiredEnableTest() : TeleopctlMasterTest(enable_required()) {}
+};
+
+TEST_F(RequiredEnableTest, TheSlaveFollowsOnlyWithTheMastersEnablePressed) {
+  const std::string csv = write_ramp();
+  const double y0 = target->last()[1];
+  const e2e::RunResult released = teleopctl({"master", "--replay", csv}, 30.0);
+  EXPECT_EQ(released.exit_code, 0) << released.err;
+  ASSERT_TRUE(wait_until([&] { return target->update(); }));
+  EXPECT_NEAR(target->last()[1], y0, 1e-5) << "the slave moved without the enable pressed";
+
+  const e2e::RunResult pressed = teleopctl({"master", "--replay", csv, "--enable"}, 30.0);
+  EXPECT_EQ(pressed.exit_code, 0) << pressed.err;
+  EXPECT_TRUE(wait_until([&] {
+    return target->update() && std::abs(target->last()[1] - y0 - 0.001) < 1e-4;
+  })) << "the target moved "
+      << target->last()[1] - y0 << " m on y for a 1 mm replay with the enable pressed";
   const e2e::RunResult d = stop_daemon();
   EXPECT_NE(d.out.find("faults: none"), std::string::npos) << d.out;
 }

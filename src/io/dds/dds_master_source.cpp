@@ -28,13 +28,14 @@ struct DdsMasterSource::Readers {
 DdsMasterSource::DdsMasterSource(Participant& participant, const core::MasterCheckParams& check)
     : check_(check), readers_(std::make_unique<Readers>(participant.handle())) {
   const dds_entity_t p = participant.handle();
-  // Best effort readers match a publisher of either reliability (a ROS sensor-data or default
-  // one), and only the newest pose matters.
+  // A best effort pose reader matches a publisher of either reliability (a ROS sensor-data or
+  // default one), and only the newest pose matters. The buttons are read reliably: a lost clutch
+  // or enable edge would not come again, and only a reliable reader acknowledges, so that a
+  // master station can wait until its buttons have arrived before it sends a pose.
   readers_->pose = detail::make_reader(p, &geometry_msgs_msg_dds__PoseStamped__desc,
                                        detail::kMasterPoseTopic, detail::TopicQos::kMasterInput);
-  readers_->buttons =
-      detail::make_reader(p, &sensor_msgs_msg_dds__Joy__desc, detail::kMasterButtonsTopic,
-                          detail::TopicQos::kMasterInput);
+  readers_->buttons = detail::make_reader(p, &sensor_msgs_msg_dds__Joy__desc,
+                                          detail::kMasterButtonsTopic, detail::TopicQos::kReliable);
   readers_->wake.attach(readers_->pose);
   readers_->wake.attach(readers_->buttons);
   thread_ = std::thread([this] { receive_main(); });
