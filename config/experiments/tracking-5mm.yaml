@@ -41,11 +41,13 @@ hardware:
     max_acceleration_rad_s2: 80.0
     tendon:
       # The same cable pair on every joint, calibrated so that the uncompensated run and the
-      # Table II-compensated run both hold (docs/plant-recalibration.md gives the argument).
+      # Table II-compensated run both hold; the stiffnesses, the encoder's spring and its preload
+      # are 16x (and the load-dependent play 1/16x) the first fit, which keeps every displacement
+      # and sets the loop stiffness to Fig. 7(e)'s (docs/plant-recalibration.md gives both).
       backlash_rad: [0.019, 0.019, 0.019, 0.019, 0.019, 0.019]
       slope: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
-      stiffness_Nm_per_rad: [2.8, 2.8, 2.8, 2.8, 2.8, 2.8]
-      load_play_rad_per_Nm: [1.2, 1.2, 1.2, 1.2, 1.2, 1.2]   # the loaded play widens with |tau|
+      stiffness_Nm_per_rad: [44.8, 44.8, 44.8, 44.8, 44.8, 44.8]
+      load_play_rad_per_Nm: [0.075, 0.075, 0.075, 0.075, 0.075, 0.075]  # widens with |tau|
       narrow_play_share: [0.3, 0.3, 0.3, 0.3, 0.3, 0.3]      # stiffness behind the narrow play
       deadband_rad: [0.004, 0.004, 0.004, 0.004, 0.004, 0.004]
       friction_coefficient: [0.1, 0.1, 0.1, 0.1, 0.1, 0.1]
@@ -55,10 +57,11 @@ hardware:
     environment:
       kind: linear_encoder      # KTR2-15mm: spring-return plunger, always touching
       axis: [0.0, 0.0, -1.0]
-      stiffness_N_per_m: 100.0  # 1.0 N over 10 mm of its 15 mm stroke
-      preload_N: 1.5            # 0.5 N spring preload + 10 mm pressed in at contact: stays touching
+      stiffness_N_per_m: 1600.0  # the plunger's spring and its mount, from Fig. 7(e)'s slopes
+      preload_N: 24.0            # 8 N spring preload + 10 mm pressed in at contact: stays touching
     ft_sensor:
       seed: 1
+      latency_s: 0.65           # the reading's age when the loop acts on it (UDP into the model)
     tracking:
       enabled: true
       motion_threshold_m: 1.0e-5

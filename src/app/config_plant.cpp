@@ -85,6 +85,11 @@ void visit_ft_sensor(ConfigVisitor& v, hw::sim::FtSensorParams& c) {
            .min = 0.0,
            .min_exclusive = true});
   integer(v, "seed", c.seed, {.doc = "noise seed, any uint64: the same seed gives the same bits"});
+  v.number("latency_s", c.latency_s,
+           {.unit = "s",
+            .doc = "age of the reading the controller gets (the sensor's path into the loop)",
+            .min = 0.0,
+            .max = 2.0});
 }
 
 }  // namespace

@@ -103,27 +103,18 @@ TEST(PaperExperiments, StableImpedanceRunsGetMoreCompliantAsKFalls) {
   }
 }
 
-// Fig. 7(d): D = 0.1, K = 0.1 was unstable on the paper's arm. Asserted here: it never reaches the
-// force limit, and it is the most compliant run (Fig. 7(f)'s order extended); then, if it faults,
-// the cause is the oscillation detector's. On today's plant the loop stays stable (the README's
-// impedance section measures why: the plant's arm pushes back into the encoder 18-50 times
-// more weakly per millimetre of X_f than the paper's arm did), and that part is skipped, saying so.
+// Fig. 7(d): D = 0.1, K = 0.1 was unstable on the paper's arm. On the plant the loop stiffness
+// (the arm pressing into the encoder) is above K = 100 N/m and the force reading is 0.65 s old
+// when the loop acts on it, so the loop crosses over with more than 180 degrees of lag: the run
+// must end in the oscillation fault, before the force limit, while the K = 1000 and K = 500 runs
+// (loop gain below one) stay stable.
 TEST(PaperExperiments, TooCompliantImpedanceRunEndsInOscillationNotForceLimit) {
-  const Json soft = run_experiment("impedance-d01-k01");
-  const Json k05 = run_experiment("impedance-d005-k05");
+  const Json soft = run_experiment("impedance-d01-k01", "fault");
   ASSERT_TRUE(soft.has("faults"));
-  for (const Json& f : soft["faults"].items) {
-    EXPECT_EQ(f.text.find("force_limit"), std::string::npos) << f.text;
-  }
-  if (soft["state"].text != "fault") {
-    ASSERT_EQ(soft["state"].text, "following");
-    EXPECT_GT(soft["compliance"]["displacement_per_force_m_per_n"].number,
-              k05["compliance"]["displacement_per_force_m_per_n"].number);
-    GTEST_SKIP() << "not reached: impedance-d01-k01 stays stable on the plant (loop stiffness "
-                    "far below K = 100 N/m), so the oscillation fault cannot be asserted";
-  }
   ASSERT_EQ(soft["faults"].items.size(), 1U);
-  EXPECT_NE(soft["faults"].items[0].text.find("oscillation"), std::string::npos);
+  EXPECT_NE(soft["faults"].items[0].text.find("oscillation"), std::string::npos)
+      << soft["faults"].items[0].text;
+  EXPECT_EQ(soft["faults"].items[0].text.find("force_limit"), std::string::npos);
 }
 
 }  // namespace

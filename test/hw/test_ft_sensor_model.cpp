@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -58,6 +59,45 @@ TEST(FtSensorModel, PlantSensorReadsTheEncoderForceInItsFrame) {
       base_T_sensor.linear().transpose() * plant.truth().environment_force_N;
   EXPECT_GT(plant.truth().environment_force_N.norm(), 0.01);  // the preload presses
   EXPECT_LT((r.sensor_W.force_N - expected).norm(), 1e-9);
+}
+
+// The reading the controller gets is the record latency_s old; before any record is that old,
+// the first one (the rest before time started); a re-sample at the same stamp replaces the last
+// (the plant settling at reset); tare zeroes what is reported; a latency beyond the ring is cut
+// to the ring's length, never reads outside it.
+TEST(FtSensorModel, LatencyReportsTheRecordThatOld) {
+  FtSensorParams p;
+  p.noise_stddev.setZero();
+  p.latency_s = 0.05;
+  FtSensorModel s(p);
+  Wrench w;
+  w.force_N.z() = 7.0;
+  s.sample(w, 0.0);  // superseded at the same stamp
+  w.force_N.z() = 1.0;
+  s.sample(w, 0.0);
+  for (int i = 1; i <= 200; ++i) {
+    w.force_N.z() = 1.0 + i;  // one newton a millisecond
+    s.sample(w, i * 1e-3);
+    const FtReading r = s.take();
+    ASSERT_TRUE(r.fresh);
+    const int age = std::min(i, 50);
+    EXPECT_NEAR(r.sensor_W.force_N.z(), 1.0 + (i - age), 1e-9) << i;
+    EXPECT_NEAR(r.stamp_s, (i - age) * 1e-3, 1e-12) << i;
+  }
+  s.tare();  // zero at the level reported (151 N), not the newest (201 N)
+  w.force_N.z() = 202.0;
+  s.sample(w, 0.201);
+  EXPECT_NEAR(s.take().sensor_W.force_N.z(), 1.0, 1e-9);
+
+  FtSensorParams long_latency = p;
+  long_latency.latency_s = 10.0;  // 10 000 records at 1 kHz: more than the ring holds
+  FtSensorModel cut(long_latency);
+  const int n = static_cast<int>(kFtLatencyCapacity) + 500;
+  for (int i = 0; i < n; ++i) {
+    w.force_N.z() = i;
+    cut.sample(w, i * 1e-3);
+  }
+  EXPECT_NEAR(cut.take().sensor_W.force_N.z(), n - static_cast<double>(kFtLatencyCapacity), 1e-9);
 }
 
 }  // namespace
