@@ -68,15 +68,21 @@ TEST(ConfigDefaults, SectionsWithTheirOwnStructTakeTheDomainDefaults) {
 }
 
 // The defaults are the calibrated cable pair: the shipped paper experiment, which spells every
-// tendon key out, uses exactly them.
+// tendon key out, uses exactly them at its force scale (the stiffness 16x, the load-dependent
+// play 1/16x: the same displacements, the loop stiffness of Fig. 7(e)).
 TEST(ConfigDefaults, TendonDefaultsAreThePaperExperimentsCalibration) {
+  constexpr double kExperimentForceScale = 16.0;
   const LoadedConfig shipped =
       load_config(std::string(TELEOP_SOURCE_DIR) + "/config/experiments/tracking-5mm.yaml");
   const hw::sim::TendonSheathParams calibrated;
   for (const hw::sim::TendonSheathParams& t : shipped.config.hardware.plant.tendons) {
     EXPECT_EQ(t.backlash_rad, calibrated.backlash_rad);
     EXPECT_EQ(t.slope, calibrated.slope);
-    EXPECT_EQ(t.stiffness_Nm_per_rad, calibrated.stiffness_Nm_per_rad);
+    EXPECT_DOUBLE_EQ(t.stiffness_Nm_per_rad,
+                     kExperimentForceScale * calibrated.stiffness_Nm_per_rad);
+    EXPECT_DOUBLE_EQ(t.load_play_rad_per_Nm,
+                     calibrated.load_play_rad_per_Nm / kExperimentForceScale);
+    EXPECT_EQ(t.narrow_play_share, calibrated.narrow_play_share);
     EXPECT_EQ(t.deadband_rad, calibrated.deadband_rad);
     EXPECT_EQ(t.friction_coefficient, calibrated.friction_coefficient);
     EXPECT_EQ(t.reference_bend_angle_rad, calibrated.reference_bend_angle_rad);

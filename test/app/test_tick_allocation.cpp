@@ -24,7 +24,10 @@ TEST(TickAllocation, PlantTickWithTelemetryAllocatesNothing) {
   // encoder (both), the wrench path and the impedance.
   const std::vector<std::string> overrides{
       "compensation.mode=both", "compensation.axis_sign=[1,1,-1]", "impedance.enabled=true",
-      "hardware.plant.output_encoder.enabled=true", "hardware.plant.output_encoder.joints=true"};
+      "hardware.plant.output_encoder.enabled=true", "hardware.plant.output_encoder.joints=true",
+      // The default impedance with both compensations presses the experiment's stiff encoder
+      // past the 15 N force limit within a second; this test is about allocation, not force.
+      "safety.force_limit_N=200"};
   const LoadedConfig loaded = load_config(
       std::string(TELEOP_SOURCE_DIR) + "/config/experiments/tracking-5mm.yaml", overrides);
   check_pipeline(loaded);
