@@ -2,7 +2,9 @@
 // loaded play is b + β·|τ|; after a reversal the joint first holds for b (the narrow play),
 // then follows at the narrow share w of the stroke until the wide play is crossed.
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -13,6 +15,7 @@ namespace teleop::hw::sim {
 namespace {
 
 using testing::asymmetric_arm;
+using testing::ClosedLoop;
 using testing::encoder_plant;
 using testing::kDt;
 
@@ -26,6 +29,9 @@ constexpr double kMoved_rad = 1e-6;  // the implicit solve's re-linearisation ji
 // Along the soft stretch joint 2 turns by 0.07 rad, its lever and so the load (and the wide
 // play) change by a few per cent.
 constexpr double kLeverDrift = 0.05;
+// Scaled plants agree to rounding: the same arithmetic on λ-scaled operands.
+constexpr double kDisplacementTol_m = 1e-9;
+constexpr double kForceTol = 1e-9;
 
 TEST(LoadDependentPlay, AfterAReversalJointTwoHoldsForBThenFollowsAtTheNarrowShare) {
   const auto m = asymmetric_arm();
@@ -81,6 +87,51 @@ TEST(LoadDependentPlay, AfterAReversalJointTwoHoldsForBThenFollowsAtTheNarrowSha
   const double soft = kShare * (wide - kNarrow_rad);
   EXPECT_NEAR(q_at(kNarrow_rad) - q_at(wide), soft, kLeverDrift * soft + kTickTol_rad);
   EXPECT_NEAR(q_at(wide) - q_at(wide + 0.02), 0.02, kTickTol_rad);
+}
+
+// The force scale the tracking runs leave free: the cables' stiffness, the encoder's spring and
+// its preload λ times, the load-dependent play 1/λ times, give the same tool motion through a
+// whole cycle of the paper's sine (reversals, both plays, the dead band) and λ times the force.
+TEST(LoadDependentPlay, ScalingStiffnessesAndPreloadByLambdaKeepsEveryDisplacement) {
+  const auto m = asymmetric_arm();
+  const auto run = [&](double lambda, std::vector<double>& measured, std::vector<double>& force) {
+    TendonSheathPlantParams p = encoder_plant(m);
+    p.environment.stiffness_N_per_m *= lambda;
+    p.environment.preload_N *= lambda;
+    for (auto& t : p.tendons) {
+      t.stiffness_Nm_per_rad *= lambda;
+      t.load_play_rad_per_Nm /= lambda;
+    }
+    ClosedLoop loop(m, p, testing::sine_controller(p));
+    constexpr int kCycleTicks = 12600;  // 4π s at 1 kHz and a little
+    for (int i = 0; i < kCycleTicks; ++i) {
+      loop.tick();
+      measured.push_back(loop.measured_m());
+      force.push_back(loop.rig.truth().environment_force_N.norm());
+    }
+  };
+  std::vector<double> x1;
+  std::vector<double> f1;
+  run(1.0, x1, f1);
+  ASSERT_GT(*std::max_element(x1.begin(), x1.end()) - *std::min_element(x1.begin(), x1.end()),
+            1e-3);  // the tool moved through the cycle
+  std::mt19937_64 rng(16);
+  std::uniform_real_distribution<double> scale(2.0, 30.0);
+  for (int trial = 0; trial < 3; ++trial) {
+    const double lambda = scale(rng);
+    std::vector<double> x;
+    std::vector<double> f;
+    run(lambda, x, f);
+    ASSERT_EQ(x.size(), x1.size());
+    double worst_m = 0.0;
+    double worst_force = 0.0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      worst_m = std::max(worst_m, std::abs(x[i] - x1[i]));
+      worst_force = std::max(worst_force, std::abs(f[i] - lambda * f1[i]) / (lambda * f1[i]));
+    }
+    EXPECT_LT(worst_m, kDisplacementTol_m) << lambda;
+    EXPECT_LT(worst_force, kForceTol) << lambda;
+  }
 }
 
 }  // namespace

@@ -49,10 +49,10 @@ class FtSensorModel {
   std::mt19937_64 rng_;
   std::normal_distribution<double> unit_normal_{0.0, 1.0};
   struct Record {
-    Vector6d noisy;  // clipped at the range, bias included, tare not subtracted
-    Vector6d clean;  // the same without noise
-    double stamp_s;
-    bool saturated;
+    Vector6d noisy{Vector6d::Zero()};  // clipped at the range, bias included, tare not subtracted
+    Vector6d clean{Vector6d::Zero()};  // the same without noise
+    double stamp_s{0.0};
+    bool saturated{false};
   };
   void push(const Record& record) noexcept;
   void publish(const Record& record) noexcept;
