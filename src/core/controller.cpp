@@ -126,6 +126,8 @@ bool Controller::follow() noexcept {
   for (AdaptiveBacklashCompensator& law : adaptive_) law.reset();
   q_anchor_ = q_goal_;
   q_reference_ = q_goal_;
+  joint_offset_rad_ = 0.0;  // the drive starts at the master's own zero, as the law's origin
+  joint_engaged_ = true;
   impedance_.reset();
   wrench_.start_tare();
   safety_.reset(q_goal_);

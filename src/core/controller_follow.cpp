@@ -13,6 +13,23 @@ ControllerStatus Controller::follow_step(const ControllerInput& input, Controlle
   const bool stale = safety_.master_stale(input.time_s, input.master.stamp_s, input.master.valid);
   if (params_.master_space == MasterSpace::kJoint) {
     if (stale) return ControllerStatus::kMasterStale;
+    if (!input.master.enabled || input.master.clutch) {
+      // Disabled or clutched, the driven joint holds its reference (the law still tracks it);
+      // engaged again, the drive re-anchors there, as the mapping does: no jump.
+      joint_engaged_ = false;
+      output.mapping_flags = input.master.enabled ? kMappingClutched : kMappingDisabled;
+      q = q_reference_;
+      output.base_T_tool_target = ik_.kinematics().base_T_tool(q);
+      output.base_T_tool_actuated = output.base_T_tool_target;
+      adapt(input, output, q);
+      return ControllerStatus::kOk;
+    }
+    if (!joint_engaged_) {
+      const int j = params_.master_joint;
+      joint_offset_rad_ = q_reference_[j] - q_anchor_[j] - input.master.joint_rad;
+      joint_engaged_ = true;
+      output.mapping_flags = kMappingReanchored;
+    }
     joint_space_target(input, output, q);
     const ControllerStatus status = limited(q, output);
     if (status == ControllerStatus::kOk) adapt(input, output, q);
@@ -73,7 +90,7 @@ ControllerStatus Controller::actuate(const ControllerInput& input, ControllerOut
 void Controller::joint_space_target(const ControllerInput& input, ControllerOutput& output,
                                     JointVector& q) const noexcept {
   q = q_anchor_;
-  q[params_.master_joint] += input.master.joint_rad;
+  q[params_.master_joint] += input.master.joint_rad + joint_offset_rad_;
   // The target pose is where the reference joints put the tool (for the log; nothing acts on it).
   output.base_T_tool_target = ik_.kinematics().base_T_tool(q);
   output.base_T_tool_actuated = output.base_T_tool_target;

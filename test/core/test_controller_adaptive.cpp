@@ -1,6 +1,7 @@
-// The adaptive law inside the controller step: the joint-space drive, one tick against the law's
-// equations on displacements from where following began, the joint mask, missing feedback, the
-// command saturated inside the step guard and the velocity limit, and seeded random feedback.
+// The adaptive law inside the controller step: the joint-space drive (held while disabled or
+// clutched), one tick against the law's equations on displacements from where following began,
+// the joint mask, missing feedback, the command saturated inside the step guard and the velocity
+// limit, and seeded random feedback.
 
 #include <cmath>
 #include <limits>
@@ -69,6 +70,36 @@ TEST(ControllerAdaptive, JointSpaceDrivesOneJointAndHoldsTheOthers) {
   EXPECT_TRUE(out.motor_goal_rad.isApprox(c.transmission().motor_from_joint(expected), kTol));
   // The target pose is where those joints put the tool.
   EXPECT_TRUE(out.base_T_tool_target.isApprox(c.ik().kinematics().base_T_tool(expected), kTol));
+}
+
+// The operator's disable (or the master's enable released) and the clutch hold the driven joint
+// in joint space too; engaged again, the drive continues from there with the master's increments.
+TEST(ControllerAdaptive, JointSpaceHoldsWhileDisabledOrClutchedAndResumesWithoutAJump) {
+  const auto m = asymmetric();
+  for (const bool by_clutch : {false, true}) {
+    Controller c(m, joint_space(CompensationMode::kNone));
+    start_following(c);
+    ControllerOutput out;
+    int n = 1;
+    for (; n <= 5; ++n)
+      ASSERT_EQ(c.update(at(n * kDt, 0.001 * n, home()), out), ControllerStatus::kOk);
+    const double held = out.q_target_rad[2];
+    EXPECT_NEAR(held, home()[2] + 0.005, kTol);
+    for (; n <= 15; ++n) {  // the master goes on to 15 mrad meanwhile
+      ControllerInput in = at(n * kDt, 0.001 * n, home());
+      in.master.clutch = by_clutch;
+      in.master.enabled = by_clutch;
+      ASSERT_EQ(c.update(in, out), ControllerStatus::kOk);
+      EXPECT_EQ(out.q_target_rad[2], held) << n;
+      EXPECT_EQ(out.mapping_flags, by_clutch ? kMappingClutched : kMappingDisabled);
+    }
+    ASSERT_EQ(c.update(at(n * kDt, 0.001 * n, home()), out), ControllerStatus::kOk);
+    EXPECT_EQ(out.mapping_flags, kMappingReanchored);
+    EXPECT_NEAR(out.q_target_rad[2], held, kTol);  // engaged again where it stood
+    ++n;
+    ASSERT_EQ(c.update(at(n * kDt, 0.001 * n, home()), out), ControllerStatus::kOk);
+    EXPECT_NEAR(out.q_target_rad[2], held + 0.001, kTol);  // and the increments count from there
+  }
 }
 
 TEST(ControllerAdaptive, OneTickFollowsTheLawOnDisplacementsFromTheAnchor) {
