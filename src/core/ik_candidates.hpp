@@ -1,27 +1,59 @@
 #pragma once
-// Internal to teleop_core: the analytic candidates with their FK errors, shared by solve_all
-// (inverse_kinematics.cpp) and the selection (ik_selection.cpp).
+// Internal to teleop_core: the analytic candidates in two stages (the arm's joints 1–3, then each
+// arm candidate's wrist), shared by solve_all (inverse_kinematics.cpp), which takes every
+// candidate, and the selection (ik_selection.cpp), which skips the candidates it can already
+// rule out.
 
 #include <array>
 
+#include <teleop/core/closed_form.hpp>
 #include <teleop/core/inverse_kinematics.hpp>
 
 namespace teleop::core::detail {
 
-/// FK error of each candidate against the target.
-struct CandidateErrors {
-  std::array<double, kMaxIkSolutions> position_m{};  ///< |p_FK − p_target| [m]
-  std::array<double, kMaxIkSolutions>
-      rotation_rad{};  ///< sin of the angle R_FKᵀ·R_target, ≈ the angle [rad]
+inline constexpr int kMaxArmSolutions = 4;  ///< shoulder × elbow
+
+/// Joints 1–3 of one shoulder and elbow branch.
+struct ArmCandidate {
+  JointVector q;      ///< URDF angles of joints 1–3 [rad]; joints 4–6 zero
+  JointVector theta;  ///< the model angles θ1..θ3 they came from [rad]; θ4..θ6 zero
+  double sign{1.0};   ///< +1 for θ1, −1 for θ1 + π (the arm reaching back over the base)
+  int order{0};       ///< 2·shoulder + elbow: the enumeration order of the exhaustive solver
 };
 
-/// Every analytic solution that passes the FK check, URDF angles wrapped to (−π, π]. With
+/// The arm candidates of a target, and what their wrists need.
+struct ArmSolutions {
+  std::array<ArmCandidate, kMaxArmSolutions> arm{};  ///< valid up to count
+  int count{0};                                      ///< number of arm candidates
+  bool rejected_by_limits{false};  ///< a candidate was dropped for the joint limits
+  Eigen::Matrix3d base_R_wrist;    ///< frame 6's target orientation in base
+  double s1{0.0};                  ///< sin θ1 of the first shoulder branch [1]
+  double c1{1.0};                  ///< cos θ1 of the first shoulder branch [1]
+  double theta4_hint{0.0};         ///< θ4 kept at the wrist singularity [rad]
+};
+
+/// Joints 1–3 of every shoulder and elbow branch, URDF angles wrapped to (−π, π]; with
 /// within_limits_of set (the selection), each joint is instead unwrapped by 2π toward it and a
-/// candidate outside the joint limits is dropped before its FK check (kOutsideLimits when
-/// nothing is left for that reason).
-IkStatus solve_candidates(const Kinematics& kinematics, const Eigen::Isometry3d& base_T_tool,
-                          const JointVector& q_hint, IkSolutions& out, CandidateErrors& errors,
-                          const JointVector* within_limits_of) noexcept;
+/// candidate outside the joint limits is dropped. kInvalidTarget or kUnreachable, else kOk (even
+/// when every candidate was dropped).
+IkStatus arm_solutions(const KinematicModel& m, const Eigen::Isometry3d& base_T_tool,
+                       const JointVector& q_hint, const JointVector* within_limits_of,
+                       ArmSolutions& out) noexcept;
+
+/// The full joint vectors of an arm candidate's wrist branches (one at the wrist singularity),
+/// limited as arm_solutions is; returns their number, sets out.rejected_by_limits on a drop.
+int wrist_solutions(const KinematicModel& m, const ArmCandidate& arm,
+                    const JointVector* within_limits_of, ArmSolutions& out,
+                    std::array<JointVector, 2>& q) noexcept;
+
+/// The FK check of a candidate q whose arm part of FK is `arm`: its position and rotation errors
+/// against the target; true when both are within the check's tolerances.
+bool passes_fk_check(const KinematicModel& m, const closed_form::ArmPose& arm, const JointVector& q,
+                     const Eigen::Isometry3d& base_T_tool, double& position_error_m,
+                     double& rotation_error_rad) noexcept;
+
+/// The arm part of FK(q) (joints 1–3 of q).
+[[nodiscard]] closed_form::ArmPose arm_of(const KinematicModel& m, const JointVector& q) noexcept;
 
 /// q unwrapped by 2π toward current and inside the limits; false (q untouched) if no shift fits.
 [[nodiscard]] bool unwrap_into_limits(const JointLimits& limits, double current,

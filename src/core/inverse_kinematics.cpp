@@ -97,18 +97,20 @@ double wrap_angle(double a) noexcept {
   return a;
 }
 
-IkStatus solve_candidates(const Kinematics& kinematics, const Eigen::Isometry3d& base_T_tool,
-                          const JointVector& q_hint, IkSolutions& out, CandidateErrors& errors,
-                          const JointVector* within_limits_of) noexcept {
+IkStatus arm_solutions(const KinematicModel& m, const Eigen::Isometry3d& base_T_tool,
+                       const JointVector& q_hint, const JointVector* within_limits_of,
+                       ArmSolutions& out) noexcept {
   out.count = 0;
+  out.rejected_by_limits = false;
   if (!valid_target(base_T_tool)) return IkStatus::kInvalidTarget;
-  const KinematicModel& m = kinematics.model();
   const JointVector hint =
       q_hint.allFinite() ? closed_form::model_angles(m, q_hint) : JointVector(JointVector::Zero());
+  out.theta4_hint = hint[3];
 
   // Wrist centre: the tool's fixed offset from O6 removed.
-  const Eigen::Matrix3d base_R_wrist = base_T_tool.linear() * m.wrist_T_tool.linear().transpose();
-  const Eigen::Vector3d p = base_T_tool.translation() - base_R_wrist * m.wrist_T_tool.translation();
+  out.base_R_wrist = base_T_tool.linear() * m.wrist_T_tool.linear().transpose();
+  const Eigen::Vector3d p =
+      base_T_tool.translation() - out.base_R_wrist * m.wrist_T_tool.translation();
   const double radial = std::sqrt(p.x() * p.x() + p.y() * p.y());
   const double z = p.z() - m.l0_m;
 
@@ -133,13 +135,10 @@ IkStatus solve_candidates(const Kinematics& kinematics, const Eigen::Isometry3d&
   // Shoulder: θ1 or θ1 + π (the arm reaches back over the base, ρ < 0).
   const bool on_axis = !(radial > kIkShoulderSingularity_m);
   const double theta1 = on_axis ? hint[0] : std::atan2(p.y(), p.x());
-  const double c1 = on_axis ? std::cos(theta1) : p.x() / radial;
-  const double s1 = on_axis ? std::sin(theta1) : p.y() / radial;
+  out.c1 = on_axis ? std::cos(theta1) : p.x() / radial;
+  out.s1 = on_axis ? std::sin(theta1) : p.y() / radial;
   const std::array<double, 2> shoulder{theta1, wrap_angle(theta1 + M_PI)};
   const std::array<double, 2> rho{radial, -radial};
-  const std::array<double, 2> sign{1.0, -1.0};
-  const Eigen::Matrix3d target_R = base_T_tool.linear();
-  bool rejected_by_limits = false;
   // θ2 = atan2(z', ρ) − atan2(b, a): the lever's angle depends on the elbow root only.
   const std::array<double, 2> beta{std::atan2(lever_b[0], lever_a[0]),
                                    std::atan2(lever_b[1], lever_a[1])};
@@ -147,60 +146,75 @@ IkStatus solve_candidates(const Kinematics& kinematics, const Eigen::Isometry3d&
   for (std::size_t s = 0; s < 2; ++s) {
     const double alpha = std::atan2(z, rho[s]);
     for (std::size_t e = 0; e < 2; ++e) {
-      const double t3 = theta3[e];
-      const double t2 = wrap_angle(alpha - beta[e]);
-      // The FK check: q's joints 1–3 are the same for both wrist branches, so the arm part of
-      // FK(q) is evaluated once for them.
-      JointVector theta;
-      theta << shoulder[s], t2, t3, 0.0, 0.0, 0.0;
-      JointVector q = closed_form::urdf_angles(m, theta);
-      bool arm_inside = true;
+      ArmCandidate& c = out.arm[static_cast<std::size_t>(out.count)];
+      c.theta << shoulder[s], wrap_angle(alpha - beta[e]), theta3[e], 0.0, 0.0, 0.0;
+      c.q = closed_form::urdf_angles(m, c.theta);
+      bool inside = true;
       for (int j = 0; j < 3; ++j) {
-        q[j] = wrap_angle(q[j]);
+        c.q[j] = wrap_angle(c.q[j]);
         if (within_limits_of != nullptr) {
-          arm_inside = arm_inside && unwrap_into_limits(m.limits[static_cast<std::size_t>(j)],
-                                                        (*within_limits_of)[j], q[j]);
+          inside = inside && unwrap_into_limits(m.limits[static_cast<std::size_t>(j)],
+                                                (*within_limits_of)[j], c.q[j]);
         }
       }
-      if (!arm_inside) {  // the selection's rejection, before the wrist or FK is spent on it
-        rejected_by_limits = true;
+      if (!inside) {  // the selection's rejection, before the wrist or FK is spent on it
+        out.rejected_by_limits = true;
         continue;
       }
-      const double s23 = std::sin(t2 + t3), c23 = std::cos(t2 + t3);
-      const Eigen::Matrix3d r36 =
-          closed_form::base_R_3(sign[s] * s1, sign[s] * c1, s23, c23).transpose() * base_R_wrist;
-      const WristBranches wrist = wrist_angles(r36, hint[3]);
-      const JointVector theta_q = closed_form::model_angles(m, q);
-      const closed_form::ArmPose arm = closed_form::arm_pose(m, theta_q[0], theta_q[1], theta_q[2]);
-      for (int w = 0; w < wrist.count; ++w) {
-        theta.tail<3>() = wrist.theta[static_cast<std::size_t>(w)];
-        q.tail<3>() = closed_form::urdf_angles(m, theta).tail<3>();
-        bool wrist_inside = true;
-        for (int j = 3; j < kJointCount; ++j) {
-          q[j] = wrap_angle(q[j]);
-          if (within_limits_of != nullptr) {
-            wrist_inside = wrist_inside && unwrap_into_limits(m.limits[static_cast<std::size_t>(j)],
-                                                              (*within_limits_of)[j], q[j]);
-          }
-        }
-        if (!wrist_inside) {
-          rejected_by_limits = true;
-          continue;
-        }
-        const Eigen::Isometry3d fk =
-            closed_form::tool_pose(arm, closed_form::model_angles(m, q), m.wrist_T_tool);
-        const double e_p = (fk.translation() - base_T_tool.translation()).norm();
-        const double e_r = rotation_error(fk.linear(), target_R);
-        if (!(e_p <= kIkFkCheckPosition_m && e_r <= kIkFkCheckRotation_rad)) continue;
-        const auto n = static_cast<std::size_t>(out.count++);
-        out.q[n] = q;
-        errors.position_m[n] = e_p;
-        errors.rotation_rad[n] = e_r;
-      }
+      c.sign = s == 0 ? 1.0 : -1.0;
+      c.order = static_cast<int>(2 * s + e);
+      ++out.count;
     }
   }
-  if (out.count > 0) return IkStatus::kOk;
-  return rejected_by_limits ? IkStatus::kOutsideLimits : IkStatus::kUnreachable;
+  return IkStatus::kOk;
+}
+
+int wrist_solutions(const KinematicModel& m, const ArmCandidate& arm,
+                    const JointVector* within_limits_of, ArmSolutions& out,
+                    std::array<JointVector, 2>& q) noexcept {
+  const double t23 = arm.theta[1] + arm.theta[2];
+  const double s23 = std::sin(t23), c23 = std::cos(t23);
+  const Eigen::Matrix3d r36 =
+      closed_form::base_R_3(arm.sign * out.s1, arm.sign * out.c1, s23, c23).transpose() *
+      out.base_R_wrist;
+  const WristBranches wrist = wrist_angles(r36, out.theta4_hint);
+  int count = 0;
+  JointVector theta = arm.theta;
+  for (int w = 0; w < wrist.count; ++w) {
+    JointVector& qw = q[static_cast<std::size_t>(count)];
+    qw = arm.q;
+    theta.tail<3>() = wrist.theta[static_cast<std::size_t>(w)];
+    qw.tail<3>() = closed_form::urdf_angles(m, theta).tail<3>();
+    bool inside = true;
+    for (int j = 3; j < kJointCount; ++j) {
+      qw[j] = wrap_angle(qw[j]);
+      if (within_limits_of != nullptr) {
+        inside = inside && unwrap_into_limits(m.limits[static_cast<std::size_t>(j)],
+                                              (*within_limits_of)[j], qw[j]);
+      }
+    }
+    if (inside) {
+      ++count;
+    } else {
+      out.rejected_by_limits = true;
+    }
+  }
+  return count;
+}
+
+closed_form::ArmPose arm_of(const KinematicModel& m, const JointVector& q) noexcept {
+  const JointVector theta = closed_form::model_angles(m, q);
+  return closed_form::arm_pose(m, theta[0], theta[1], theta[2]);
+}
+
+bool passes_fk_check(const KinematicModel& m, const closed_form::ArmPose& arm, const JointVector& q,
+                     const Eigen::Isometry3d& base_T_tool, double& position_error_m,
+                     double& rotation_error_rad) noexcept {
+  const Eigen::Isometry3d fk =
+      closed_form::tool_pose(arm, closed_form::model_angles(m, q), m.wrist_T_tool);
+  position_error_m = (fk.translation() - base_T_tool.translation()).norm();
+  rotation_error_rad = rotation_error(fk.linear(), base_T_tool.linear());
+  return position_error_m <= kIkFkCheckPosition_m && rotation_error_rad <= kIkFkCheckRotation_rad;
 }
 
 }  // namespace detail
@@ -210,8 +224,25 @@ InverseKinematics::InverseKinematics(const KinematicModel& model, const IkSelect
 
 IkStatus InverseKinematics::solve_all(const Eigen::Isometry3d& base_T_tool,
                                       const JointVector& q_hint, IkSolutions& out) const noexcept {
-  detail::CandidateErrors errors;
-  return detail::solve_candidates(kinematics_, base_T_tool, q_hint, out, errors, nullptr);
+  out.count = 0;
+  const KinematicModel& m = kinematics_.model();
+  detail::ArmSolutions arms;
+  const IkStatus status = detail::arm_solutions(m, base_T_tool, q_hint, nullptr, arms);
+  if (status != IkStatus::kOk) return status;
+  for (int a = 0; a < arms.count; ++a) {
+    const detail::ArmCandidate& arm = arms.arm[static_cast<std::size_t>(a)];
+    std::array<JointVector, 2> q;
+    const int n = detail::wrist_solutions(m, arm, nullptr, arms, q);
+    const closed_form::ArmPose arm_pose = detail::arm_of(m, arm.q);
+    for (int w = 0; w < n; ++w) {
+      const JointVector& qw = q[static_cast<std::size_t>(w)];
+      double e_p = 0.0, e_r = 0.0;
+      if (detail::passes_fk_check(m, arm_pose, qw, base_T_tool, e_p, e_r)) {
+        out.q[static_cast<std::size_t>(out.count++)] = qw;
+      }
+    }
+  }
+  return out.count > 0 ? IkStatus::kOk : IkStatus::kUnreachable;
 }
 
 }  // namespace teleop::core
