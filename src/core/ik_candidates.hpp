@@ -32,11 +32,15 @@ struct ArmSolutions {
   double theta4_hint{0.0};         ///< θ4 kept at the wrist singularity [rad]
 };
 
+/// φ = atan2(l2, l3), the angle of joint 3's offset lever at θ3 = 0 [rad] (a constant of the
+/// model, taken once).
+[[nodiscard]] double elbow_phi(const KinematicModel& m) noexcept;
+
 /// Joints 1–3 of every shoulder and elbow branch, URDF angles wrapped to (−π, π]; with
 /// within_limits_of set (the selection), each joint is instead unwrapped by 2π toward it and a
 /// candidate outside the joint limits is dropped. kInvalidTarget or kUnreachable, else kOk (even
 /// when every candidate was dropped).
-IkStatus arm_solutions(const KinematicModel& m, const Eigen::Isometry3d& base_T_tool,
+IkStatus arm_solutions(const KinematicModel& m, double phi, const Eigen::Isometry3d& base_T_tool,
                        const JointVector& q_hint, const JointVector* within_limits_of,
                        ArmSolutions& out) noexcept;
 

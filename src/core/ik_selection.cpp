@@ -102,7 +102,8 @@ IkStatus InverseKinematics::solve(const Eigen::Isometry3d& base_T_tool,
   if (!q_current.allFinite()) return IkStatus::kInvalidTarget;
   const KinematicModel& m = kinematics_.model();
   detail::ArmSolutions arms;
-  const IkStatus status = detail::arm_solutions(m, base_T_tool, q_current, &q_current, arms);
+  const IkStatus status =
+      detail::arm_solutions(m, elbow_phi_rad_, base_T_tool, q_current, &q_current, arms);
   if (status != IkStatus::kOk) return status;
 
   Selection selection(m, weights_);

@@ -72,6 +72,16 @@ WristBranches wrist_angles(const Eigen::Matrix3d& r, double theta4_hint) noexcep
   return w;
 }
 
+/// Joint j's URDF angle q of the model angle θ, wrapped to (−π, π], or with within_limits_of set
+/// unwrapped toward it; false (a candidate to drop) when no turn of it is inside the limits.
+inline bool joint_angle(const KinematicModel& m, int j, double theta,
+                        const JointVector* within_limits_of, double& q) noexcept {
+  // q = (θ − offset)·axis_sign, as closed_form::urdf_angles, joint by joint.
+  q = wrap_angle((theta - m.zero_offset_rad[j]) * m.axis_sign[j]);
+  return within_limits_of == nullptr ||
+         unwrap_into_limits(m.limits[static_cast<std::size_t>(j)], (*within_limits_of)[j], q);
+}
+
 }  // namespace
 
 bool unwrap_into_limits(const JointLimits& limits, double current, double& q) noexcept {
@@ -97,7 +107,11 @@ double wrap_angle(double a) noexcept {
   return a;
 }
 
-IkStatus arm_solutions(const KinematicModel& m, const Eigen::Isometry3d& base_T_tool,
+double elbow_phi(const KinematicModel& m) noexcept {
+  return std::atan2(m.l2_m, m.l3_m);
+}
+
+IkStatus arm_solutions(const KinematicModel& m, double phi, const Eigen::Isometry3d& base_T_tool,
                        const JointVector& q_hint, const JointVector* within_limits_of,
                        ArmSolutions& out) noexcept {
   out.count = 0;
@@ -121,7 +135,6 @@ IkStatus arm_solutions(const KinematicModel& m, const Eigen::Isometry3d& base_T_
   const double k = r2 / amplitude;
   if (!(std::abs(k) <= 1.0 + kIkReachTolerance)) return IkStatus::kUnreachable;
   const double kc = std::clamp(k, -1.0, 1.0);
-  const double phi = std::atan2(m.l2_m, m.l3_m);
   const double sin_delta = std::sqrt((1.0 - kc) * (1.0 + kc));
   const double delta = std::atan2(sin_delta, kc);
   const std::array<double, 2> theta3{wrap_angle(phi + delta), wrap_angle(phi - delta)};
@@ -139,25 +152,31 @@ IkStatus arm_solutions(const KinematicModel& m, const Eigen::Isometry3d& base_T_
   out.s1 = on_axis ? std::sin(theta1) : p.y() / radial;
   const std::array<double, 2> shoulder{theta1, wrap_angle(theta1 + M_PI)};
   const std::array<double, 2> rho{radial, -radial};
-  // θ2 = atan2(z', ρ) − atan2(b, a): the lever's angle depends on the elbow root only.
-  const std::array<double, 2> beta{std::atan2(lever_b[0], lever_a[0]),
-                                   std::atan2(lever_b[1], lever_a[1])};
-
+  // θ2 = atan2(z', ρ) − atan2(b, a): the lever's angle depends on the elbow root only. Each
+  // angle is taken only for a shoulder and elbow whose own joint is inside the limits.
+  std::array<double, 2> beta{};
+  std::array<bool, 2> have_beta{false, false};
+  std::array<double, 2> q3{};
+  std::array<bool, 2> elbow_inside{};
+  for (std::size_t e = 0; e < 2; ++e) {
+    elbow_inside[e] = joint_angle(m, 2, theta3[e], within_limits_of, q3[e]);
+  }
+  out.rejected_by_limits = !elbow_inside[0] || !elbow_inside[1];
   for (std::size_t s = 0; s < 2; ++s) {
+    double q1 = 0.0;
+    if (!joint_angle(m, 0, shoulder[s], within_limits_of, q1)) {
+      out.rejected_by_limits = true;
+      continue;
+    }
     const double alpha = std::atan2(z, rho[s]);
     for (std::size_t e = 0; e < 2; ++e) {
+      if (!elbow_inside[e]) continue;
+      if (!have_beta[e]) beta[e] = std::atan2(lever_b[e], lever_a[e]);
+      have_beta[e] = true;
       ArmCandidate& c = out.arm[static_cast<std::size_t>(out.count)];
       c.theta << shoulder[s], wrap_angle(alpha - beta[e]), theta3[e], 0.0, 0.0, 0.0;
-      c.q = closed_form::urdf_angles(m, c.theta);
-      bool inside = true;
-      for (int j = 0; j < 3; ++j) {
-        c.q[j] = wrap_angle(c.q[j]);
-        if (within_limits_of != nullptr) {
-          inside = inside && unwrap_into_limits(m.limits[static_cast<std::size_t>(j)],
-                                                (*within_limits_of)[j], c.q[j]);
-        }
-      }
-      if (!inside) {  // the selection's rejection, before the wrist or FK is spent on it
+      c.q << q1, 0.0, q3[e], 0.0, 0.0, 0.0;
+      if (!joint_angle(m, 1, c.theta[1], within_limits_of, c.q[1])) {
         out.rejected_by_limits = true;
         continue;
       }
@@ -179,19 +198,13 @@ int wrist_solutions(const KinematicModel& m, const ArmCandidate& arm,
       out.base_R_wrist;
   const WristBranches wrist = wrist_angles(r36, out.theta4_hint);
   int count = 0;
-  JointVector theta = arm.theta;
   for (int w = 0; w < wrist.count; ++w) {
     JointVector& qw = q[static_cast<std::size_t>(count)];
     qw = arm.q;
-    theta.tail<3>() = wrist.theta[static_cast<std::size_t>(w)];
-    qw.tail<3>() = closed_form::urdf_angles(m, theta).tail<3>();
+    const Eigen::Vector3d& theta = wrist.theta[static_cast<std::size_t>(w)];
     bool inside = true;
     for (int j = 3; j < kJointCount; ++j) {
-      qw[j] = wrap_angle(qw[j]);
-      if (within_limits_of != nullptr) {
-        inside = inside && unwrap_into_limits(m.limits[static_cast<std::size_t>(j)],
-                                              (*within_limits_of)[j], qw[j]);
-      }
+      inside = inside && joint_angle(m, j, theta[j - 3], within_limits_of, qw[j]);
     }
     if (inside) {
       ++count;
@@ -220,14 +233,15 @@ bool passes_fk_check(const KinematicModel& m, const closed_form::ArmPose& arm, c
 }  // namespace detail
 
 InverseKinematics::InverseKinematics(const KinematicModel& model, const IkSelectionWeights& weights)
-    : kinematics_(model), weights_(weights) {}
+    : kinematics_(model), weights_(weights), elbow_phi_rad_(detail::elbow_phi(model)) {}
 
 IkStatus InverseKinematics::solve_all(const Eigen::Isometry3d& base_T_tool,
                                       const JointVector& q_hint, IkSolutions& out) const noexcept {
   out.count = 0;
   const KinematicModel& m = kinematics_.model();
   detail::ArmSolutions arms;
-  const IkStatus status = detail::arm_solutions(m, base_T_tool, q_hint, nullptr, arms);
+  const IkStatus status =
+      detail::arm_solutions(m, elbow_phi_rad_, base_T_tool, q_hint, nullptr, arms);
   if (status != IkStatus::kOk) return status;
   for (int a = 0; a < arms.count; ++a) {
     const detail::ArmCandidate& arm = arms.arm[static_cast<std::size_t>(a)];

@@ -49,6 +49,7 @@ class InverseKinematics {
  private:
   Kinematics kinematics_;
   IkSelectionWeights weights_;
+  double elbow_phi_rad_;  ///< atan2(l2, l3), the elbow's lever angle, a constant of the model [rad]
 };
 
 }  // namespace teleop::core
