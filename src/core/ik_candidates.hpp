@@ -44,11 +44,25 @@ IkStatus arm_solutions(const KinematicModel& m, double phi, const Eigen::Isometr
                        const JointVector& q_hint, const JointVector* within_limits_of,
                        ArmSolutions& out) noexcept;
 
-/// The full joint vectors of an arm candidate's wrist branches (one at the wrist singularity),
-/// limited as arm_solutions is; returns their number, sets out.rejected_by_limits on a drop.
+/// An arm candidate's wrist branches (one at the wrist singularity).
+struct WristSolutions {
+  std::array<JointVector, 2> q{};  ///< joint vectors [rad]; joint 6 only after complete_wrist
+  int count{0};                    ///< number of branches
+  Eigen::Matrix3d r36;             ///< frame 6's orientation in frame 3
+  std::array<std::array<double, 2>, 2> theta{};   ///< θ4, θ5 of each branch [rad]
+  std::array<std::array<double, 4>, 2> sincos{};  ///< sin θ4, cos θ4, sin θ5, cos θ5 [1]
+};
+
+/// Joints 4 and 5 of an arm candidate's wrist branches, limited as arm_solutions is; returns
+/// their number and sets out.rejected_by_limits on a drop. Joint 6 costs an atan2 and waits for
+/// complete_wrist, so that a branch already ruled out does not pay for it.
 int wrist_solutions(const KinematicModel& m, const ArmCandidate& arm,
                     const JointVector* within_limits_of, ArmSolutions& out,
-                    std::array<JointVector, 2>& q) noexcept;
+                    WristSolutions& wrist) noexcept;
+
+/// Joint 6 of branch i; false (out.rejected_by_limits set) when it is outside the limits.
+bool complete_wrist(const KinematicModel& m, const JointVector* within_limits_of, ArmSolutions& out,
+                    WristSolutions& wrist, int i) noexcept;
 
 /// The FK check of a candidate q whose arm part of FK is `arm`: its position and rotation errors
 /// against the target; true when both are within the check's tolerances.

@@ -117,20 +117,26 @@ IkStatus InverseKinematics::solve(const Eigen::Isometry3d& base_T_tool,
     const auto a = static_cast<std::size_t>(arm_order[static_cast<std::size_t>(i)]);
     if (!selection.may_win(arm_sum[a])) break;  // the later arms are further still
     const detail::ArmCandidate& arm = arms.arm[a];
-    std::array<JointVector, 2> q;
-    const int n = detail::wrist_solutions(m, arm, &q_current, arms, q);
-    std::array<double, 2> sum{};
+    detail::WristSolutions wrist;
+    const int n = detail::wrist_solutions(m, arm, &q_current, arms, wrist);
+    std::array<double, 2> sum5{};  // over joints 1–5: a bound before joint 6's atan2
     for (int w = 0; w < n; ++w) {
-      sum[static_cast<std::size_t>(w)] =
-          distance_sum(m, q[static_cast<std::size_t>(w)], q_current, kJointCount);
+      sum5[static_cast<std::size_t>(w)] =
+          distance_sum(m, wrist.q[static_cast<std::size_t>(w)], q_current, kJointCount - 1);
     }
-    const auto wrist_order = nearest_first(sum, n);
+    const auto wrist_order = nearest_first(sum5, n);
     closed_form::ArmPose arm_pose;  // the arm part of FK, shared by both wrist branches
+    bool have_arm_pose = false;
     for (int k = 0; k < n; ++k) {
-      const auto w = static_cast<std::size_t>(wrist_order[static_cast<std::size_t>(k)]);
-      if (!selection.may_win(sum[w])) break;
-      if (k == 0) arm_pose = detail::arm_of(m, arm.q);
-      selection.offer(q[w], sum[w], arm_pose, base_T_tool, 2 * arm.order + static_cast<int>(w));
+      const int w = wrist_order[static_cast<std::size_t>(k)];
+      const JointVector& q = wrist.q[static_cast<std::size_t>(w)];
+      if (!selection.may_win(sum5[static_cast<std::size_t>(w)])) break;
+      if (!detail::complete_wrist(m, &q_current, arms, wrist, w)) continue;
+      const double sum = distance_sum(m, q, q_current, kJointCount);
+      if (!selection.may_win(sum)) continue;
+      if (!have_arm_pose) arm_pose = detail::arm_of(m, arm.q);
+      have_arm_pose = true;
+      selection.offer(q, sum, arm_pose, base_T_tool, 2 * arm.order + w);
     }
   }
   if (!selection.passed()) {

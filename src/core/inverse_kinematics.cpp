@@ -30,11 +30,6 @@ double rotation_error(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) noexce
   return cos_angle > 0.0 ? 0.5 * v.norm() : 2.0 - cos_angle;
 }
 
-struct WristBranches {
-  std::array<Eigen::Vector3d, 2> theta{};  // θ4, θ5, θ6
-  int count{0};
-};
-
 /// θ6 that completes θ4, θ5 (given by their sines and cosines) to R36 exactly:
 /// Rz(θ6) = Ry(θ5)ᵀ·Rz(θ4)ᵀ·R36. Near θ5 = 0 the ZYZ extraction of θ4 and θ6 each carries an
 /// error of about ε/sin θ5 (1e-6 rad at 1e-10), and independent errors in the two would miss
@@ -46,11 +41,12 @@ double completing_theta6(const Eigen::Matrix3d& r, double s4, double c4, double 
   return std::atan2(a1, c5 * a0 - s5 * r(2, 0));   // rows 0 and 1 of Ry(θ5)ᵀ·(…), column 0
 }
 
-/// ZYZ angles of R36 = Rz(θ4)·Ry(θ5)·Rz(θ6); at θ5 ≈ 0 (or π) only θ4 ± θ6 is defined, and θ4
-/// is kept at the current value so the wrist does not spin or flip (the pose then misses by
+/// θ4, θ5 of the ZYZ angles of R36 = Rz(θ4)·Ry(θ5)·Rz(θ6) for each wrist branch, with the sines
+/// and cosines θ6 is completed from; at θ5 ≈ 0 (or π) only θ4 ± θ6 is defined, and θ4 is kept at
+/// the current value so the wrist does not spin or flip (the pose then misses by
 /// sin θ5 ≤ kIkWristSingularity).
-WristBranches wrist_angles(const Eigen::Matrix3d& r, double theta4_hint) noexcept {
-  WristBranches w;
+void wrist_angles(double theta4_hint, WristSolutions& w) noexcept {
+  const Eigen::Matrix3d& r = w.r36;
   const double s5 = std::hypot(r(0, 2), r(1, 2));
   const double c5 = r(2, 2);
   if (s5 > kIkWristSingularity) {
@@ -59,17 +55,16 @@ WristBranches wrist_angles(const Eigen::Matrix3d& r, double theta4_hint) noexcep
     const double s4 = r(1, 2) / s5, c4 = r(0, 2) / s5;
     const double t4 = std::atan2(r(1, 2), r(0, 2));
     const double t5 = std::atan2(s5, c5);
-    w.theta[0] = {t4, t5, completing_theta6(r, s4, c4, s5, c5)};
-    w.theta[1] = {wrap_angle(t4 + M_PI), -t5, completing_theta6(r, -s4, -c4, -s5, c5)};
+    w.theta[0] = {t4, t5};
+    w.theta[1] = {wrap_angle(t4 + M_PI), -t5};
+    w.sincos[0] = {s4, c4, s5, c5};
+    w.sincos[1] = {-s4, -c4, -s5, c5};
     w.count = 2;
   } else {  // R36 ≈ Rz(θ4 + θ6), or Rz(θ4)·Ry(π)·Rz(θ6) (only θ4 − θ6 defined)
-    const double c5_singular = c5 > 0.0 ? 1.0 : -1.0;
-    w.theta[0] = {
-        theta4_hint, c5 > 0.0 ? 0.0 : M_PI,
-        completing_theta6(r, std::sin(theta4_hint), std::cos(theta4_hint), 0.0, c5_singular)};
+    w.theta[0] = {theta4_hint, c5 > 0.0 ? 0.0 : M_PI};
+    w.sincos[0] = {std::sin(theta4_hint), std::cos(theta4_hint), 0.0, c5 > 0.0 ? 1.0 : -1.0};
     w.count = 1;
   }
-  return w;
 }
 
 /// Joint j's URDF angle q of the model angle θ, wrapped to (−π, π], or with within_limits_of set
@@ -190,29 +185,36 @@ IkStatus arm_solutions(const KinematicModel& m, double phi, const Eigen::Isometr
 
 int wrist_solutions(const KinematicModel& m, const ArmCandidate& arm,
                     const JointVector* within_limits_of, ArmSolutions& out,
-                    std::array<JointVector, 2>& q) noexcept {
+                    WristSolutions& wrist) noexcept {
   const double t23 = arm.theta[1] + arm.theta[2];
   const double s23 = std::sin(t23), c23 = std::cos(t23);
-  const Eigen::Matrix3d r36 =
-      closed_form::base_R_3(arm.sign * out.s1, arm.sign * out.c1, s23, c23).transpose() *
-      out.base_R_wrist;
-  const WristBranches wrist = wrist_angles(r36, out.theta4_hint);
+  wrist.r36 = closed_form::base_R_3(arm.sign * out.s1, arm.sign * out.c1, s23, c23).transpose() *
+              out.base_R_wrist;
+  wrist_angles(out.theta4_hint, wrist);
   int count = 0;
   for (int w = 0; w < wrist.count; ++w) {
-    JointVector& qw = q[static_cast<std::size_t>(count)];
-    qw = arm.q;
-    const Eigen::Vector3d& theta = wrist.theta[static_cast<std::size_t>(w)];
-    bool inside = true;
-    for (int j = 3; j < kJointCount; ++j) {
-      inside = inside && joint_angle(m, j, theta[j - 3], within_limits_of, qw[j]);
-    }
-    if (inside) {
-      ++count;
+    const auto b = static_cast<std::size_t>(w);
+    JointVector& q = wrist.q[static_cast<std::size_t>(count)];
+    q = arm.q;
+    if (joint_angle(m, 3, wrist.theta[b][0], within_limits_of, q[3]) &&
+        joint_angle(m, 4, wrist.theta[b][1], within_limits_of, q[4])) {
+      wrist.sincos[static_cast<std::size_t>(count++)] = wrist.sincos[b];
     } else {
       out.rejected_by_limits = true;
     }
   }
+  wrist.count = count;
   return count;
+}
+
+bool complete_wrist(const KinematicModel& m, const JointVector* within_limits_of, ArmSolutions& out,
+                    WristSolutions& wrist, int i) noexcept {
+  const auto n = static_cast<std::size_t>(i);
+  const std::array<double, 4>& sc = wrist.sincos[n];
+  const double theta6 = completing_theta6(wrist.r36, sc[0], sc[1], sc[2], sc[3]);
+  if (joint_angle(m, 5, theta6, within_limits_of, wrist.q[n][5])) return true;
+  out.rejected_by_limits = true;
+  return false;
 }
 
 closed_form::ArmPose arm_of(const KinematicModel& m, const JointVector& q) noexcept {
@@ -245,11 +247,12 @@ IkStatus InverseKinematics::solve_all(const Eigen::Isometry3d& base_T_tool,
   if (status != IkStatus::kOk) return status;
   for (int a = 0; a < arms.count; ++a) {
     const detail::ArmCandidate& arm = arms.arm[static_cast<std::size_t>(a)];
-    std::array<JointVector, 2> q;
-    const int n = detail::wrist_solutions(m, arm, nullptr, arms, q);
+    detail::WristSolutions wrist;
+    const int n = detail::wrist_solutions(m, arm, nullptr, arms, wrist);
     const closed_form::ArmPose arm_pose = detail::arm_of(m, arm.q);
     for (int w = 0; w < n; ++w) {
-      const JointVector& qw = q[static_cast<std::size_t>(w)];
+      if (!detail::complete_wrist(m, nullptr, arms, wrist, w)) continue;
+      const JointVector& qw = wrist.q[static_cast<std::size_t>(w)];
       double e_p = 0.0, e_r = 0.0;
       if (detail::passes_fk_check(m, arm_pose, qw, base_T_tool, e_p, e_r)) {
         out.q[static_cast<std::size_t>(out.count++)] = qw;
