@@ -75,7 +75,7 @@ hardware:
       preload_N: 24.0            # 8 N spring preload + 10 mm pressed in at contact: stays touching
     ft_sensor:
       seed: 1
-      latency_s: 0.65           # the reading's age when the loop acts on it (UDP into the model)
+      latency_s: 0.65           # the reading's age at the loop; fitted to Fig. 7(d), not measured (README)
     tracking:
       enabled: true
       motion_threshold_m: 1.0e-5
