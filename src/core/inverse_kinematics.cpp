@@ -30,11 +30,6 @@ double rotation_error(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) noexce
   return cos_angle > 0.0 ? 0.5 * v.norm() : 2.0 - cos_angle;
 }
 
-struct WristBranches {
-  std::array<Eigen::Vector3d, 2> theta{};  // θ4, θ5, θ6
-  int count{0};
-};
-
 /// θ6 that completes θ4, θ5 (given by their sines and cosines) to R36 exactly:
 /// Rz(θ6) = Ry(θ5)ᵀ·Rz(θ4)ᵀ·R36. Near θ5 = 0 the ZYZ extraction of θ4 and θ6 each carries an
 /// error of about ε/sin θ5 (1e-6 rad at 1e-10), and independent errors in the two would miss
@@ -46,11 +41,12 @@ double completing_theta6(const Eigen::Matrix3d& r, double s4, double c4, double 
   return std::atan2(a1, c5 * a0 - s5 * r(2, 0));   // rows 0 and 1 of Ry(θ5)ᵀ·(…), column 0
 }
 
-/// ZYZ angles of R36 = Rz(θ4)·Ry(θ5)·Rz(θ6); at θ5 ≈ 0 (or π) only θ4 ± θ6 is defined, and θ4
-/// is kept at the current value so the wrist does not spin or flip (the pose then misses by
+/// θ4, θ5 of the ZYZ angles of R36 = Rz(θ4)·Ry(θ5)·Rz(θ6) for each wrist branch, with the sines
+/// and cosines θ6 is completed from; at θ5 ≈ 0 (or π) only θ4 ± θ6 is defined, and θ4 is kept at
+/// the current value so the wrist does not spin or flip (the pose then misses by
 /// sin θ5 ≤ kIkWristSingularity).
-WristBranches wrist_angles(const Eigen::Matrix3d& r, double theta4_hint) noexcept {
-  WristBranches w;
+void wrist_angles(double theta4_hint, WristSolutions& w) noexcept {
+  const Eigen::Matrix3d& r = w.r36;
   const double s5 = std::hypot(r(0, 2), r(1, 2));
   const double c5 = r(2, 2);
   if (s5 > kIkWristSingularity) {
@@ -59,17 +55,26 @@ WristBranches wrist_angles(const Eigen::Matrix3d& r, double theta4_hint) noexcep
     const double s4 = r(1, 2) / s5, c4 = r(0, 2) / s5;
     const double t4 = std::atan2(r(1, 2), r(0, 2));
     const double t5 = std::atan2(s5, c5);
-    w.theta[0] = {t4, t5, completing_theta6(r, s4, c4, s5, c5)};
-    w.theta[1] = {wrap_angle(t4 + M_PI), -t5, completing_theta6(r, -s4, -c4, -s5, c5)};
+    w.theta[0] = {t4, t5};
+    w.theta[1] = {wrap_angle(t4 + M_PI), -t5};
+    w.sincos[0] = {s4, c4, s5, c5};
+    w.sincos[1] = {-s4, -c4, -s5, c5};
     w.count = 2;
   } else {  // R36 ≈ Rz(θ4 + θ6), or Rz(θ4)·Ry(π)·Rz(θ6) (only θ4 − θ6 defined)
-    const double c5_singular = c5 > 0.0 ? 1.0 : -1.0;
-    w.theta[0] = {
-        theta4_hint, c5 > 0.0 ? 0.0 : M_PI,
-        completing_theta6(r, std::sin(theta4_hint), std::cos(theta4_hint), 0.0, c5_singular)};
+    w.theta[0] = {theta4_hint, c5 > 0.0 ? 0.0 : M_PI};
+    w.sincos[0] = {std::sin(theta4_hint), std::cos(theta4_hint), 0.0, c5 > 0.0 ? 1.0 : -1.0};
     w.count = 1;
   }
-  return w;
+}
+
+/// Joint j's URDF angle q of the model angle θ, wrapped to (−π, π], or with within_limits_of set
+/// unwrapped toward it; false (a candidate to drop) when no turn of it is inside the limits.
+inline bool joint_angle(const KinematicModel& m, int j, double theta,
+                        const JointVector* within_limits_of, double& q) noexcept {
+  // q = (θ − offset)·axis_sign, as closed_form::urdf_angles, joint by joint.
+  q = wrap_angle((theta - m.zero_offset_rad[j]) * m.axis_sign[j]);
+  return within_limits_of == nullptr ||
+         unwrap_into_limits(m.limits[static_cast<std::size_t>(j)], (*within_limits_of)[j], q);
 }
 
 }  // namespace
@@ -97,18 +102,24 @@ double wrap_angle(double a) noexcept {
   return a;
 }
 
-IkStatus solve_candidates(const Kinematics& kinematics, const Eigen::Isometry3d& base_T_tool,
-                          const JointVector& q_hint, IkSolutions& out, CandidateErrors& errors,
-                          const JointVector* within_limits_of) noexcept {
+double elbow_phi(const KinematicModel& m) noexcept {
+  return std::atan2(m.l2_m, m.l3_m);
+}
+
+IkStatus arm_solutions(const KinematicModel& m, double phi, const Eigen::Isometry3d& base_T_tool,
+                       const JointVector& q_hint, const JointVector* within_limits_of,
+                       ArmSolutions& out) noexcept {
   out.count = 0;
+  out.rejected_by_limits = false;
   if (!valid_target(base_T_tool)) return IkStatus::kInvalidTarget;
-  const KinematicModel& m = kinematics.model();
   const JointVector hint =
       q_hint.allFinite() ? closed_form::model_angles(m, q_hint) : JointVector(JointVector::Zero());
+  out.theta4_hint = hint[3];
 
   // Wrist centre: the tool's fixed offset from O6 removed.
-  const Eigen::Matrix3d base_R_wrist = base_T_tool.linear() * m.wrist_T_tool.linear().transpose();
-  const Eigen::Vector3d p = base_T_tool.translation() - base_R_wrist * m.wrist_T_tool.translation();
+  out.base_R_wrist = base_T_tool.linear() * m.wrist_T_tool.linear().transpose();
+  const Eigen::Vector3d p =
+      base_T_tool.translation() - out.base_R_wrist * m.wrist_T_tool.translation();
   const double radial = std::sqrt(p.x() * p.x() + p.y() * p.y());
   const double z = p.z() - m.l0_m;
 
@@ -119,7 +130,6 @@ IkStatus solve_candidates(const Kinematics& kinematics, const Eigen::Isometry3d&
   const double k = r2 / amplitude;
   if (!(std::abs(k) <= 1.0 + kIkReachTolerance)) return IkStatus::kUnreachable;
   const double kc = std::clamp(k, -1.0, 1.0);
-  const double phi = std::atan2(m.l2_m, m.l3_m);
   const double sin_delta = std::sqrt((1.0 - kc) * (1.0 + kc));
   const double delta = std::atan2(sin_delta, kc);
   const std::array<double, 2> theta3{wrap_angle(phi + delta), wrap_angle(phi - delta)};
@@ -133,85 +143,123 @@ IkStatus solve_candidates(const Kinematics& kinematics, const Eigen::Isometry3d&
   // Shoulder: θ1 or θ1 + π (the arm reaches back over the base, ρ < 0).
   const bool on_axis = !(radial > kIkShoulderSingularity_m);
   const double theta1 = on_axis ? hint[0] : std::atan2(p.y(), p.x());
-  const double c1 = on_axis ? std::cos(theta1) : p.x() / radial;
-  const double s1 = on_axis ? std::sin(theta1) : p.y() / radial;
+  out.c1 = on_axis ? std::cos(theta1) : p.x() / radial;
+  out.s1 = on_axis ? std::sin(theta1) : p.y() / radial;
   const std::array<double, 2> shoulder{theta1, wrap_angle(theta1 + M_PI)};
   const std::array<double, 2> rho{radial, -radial};
-  const std::array<double, 2> sign{1.0, -1.0};
-  const Eigen::Matrix3d target_R = base_T_tool.linear();
-  bool rejected_by_limits = false;
-  // θ2 = atan2(z', ρ) − atan2(b, a): the lever's angle depends on the elbow root only.
-  const std::array<double, 2> beta{std::atan2(lever_b[0], lever_a[0]),
-                                   std::atan2(lever_b[1], lever_a[1])};
-
+  // θ2 = atan2(z', ρ) − atan2(b, a): the lever's angle depends on the elbow root only. Each
+  // angle is taken only for a shoulder and elbow whose own joint is inside the limits.
+  std::array<double, 2> beta{};
+  std::array<bool, 2> have_beta{false, false};
+  std::array<double, 2> q3{};
+  std::array<bool, 2> elbow_inside{};
+  for (std::size_t e = 0; e < 2; ++e) {
+    elbow_inside[e] = joint_angle(m, 2, theta3[e], within_limits_of, q3[e]);
+  }
+  out.rejected_by_limits = !elbow_inside[0] || !elbow_inside[1];
   for (std::size_t s = 0; s < 2; ++s) {
+    double q1 = 0.0;
+    if (!joint_angle(m, 0, shoulder[s], within_limits_of, q1)) {
+      out.rejected_by_limits = true;
+      continue;
+    }
     const double alpha = std::atan2(z, rho[s]);
     for (std::size_t e = 0; e < 2; ++e) {
-      const double t3 = theta3[e];
-      const double t2 = wrap_angle(alpha - beta[e]);
-      // The FK check: q's joints 1–3 are the same for both wrist branches, so the arm part of
-      // FK(q) is evaluated once for them.
-      JointVector theta;
-      theta << shoulder[s], t2, t3, 0.0, 0.0, 0.0;
-      JointVector q = closed_form::urdf_angles(m, theta);
-      bool arm_inside = true;
-      for (int j = 0; j < 3; ++j) {
-        q[j] = wrap_angle(q[j]);
-        if (within_limits_of != nullptr) {
-          arm_inside = arm_inside && unwrap_into_limits(m.limits[static_cast<std::size_t>(j)],
-                                                        (*within_limits_of)[j], q[j]);
-        }
-      }
-      if (!arm_inside) {  // the selection's rejection, before the wrist or FK is spent on it
-        rejected_by_limits = true;
+      if (!elbow_inside[e]) continue;
+      if (!have_beta[e]) beta[e] = std::atan2(lever_b[e], lever_a[e]);
+      have_beta[e] = true;
+      ArmCandidate& c = out.arm[static_cast<std::size_t>(out.count)];
+      c.theta << shoulder[s], wrap_angle(alpha - beta[e]), theta3[e], 0.0, 0.0, 0.0;
+      c.q << q1, 0.0, q3[e], 0.0, 0.0, 0.0;
+      if (!joint_angle(m, 1, c.theta[1], within_limits_of, c.q[1])) {
+        out.rejected_by_limits = true;
         continue;
       }
-      const double s23 = std::sin(t2 + t3), c23 = std::cos(t2 + t3);
-      const Eigen::Matrix3d r36 =
-          closed_form::base_R_3(sign[s] * s1, sign[s] * c1, s23, c23).transpose() * base_R_wrist;
-      const WristBranches wrist = wrist_angles(r36, hint[3]);
-      const JointVector theta_q = closed_form::model_angles(m, q);
-      const closed_form::ArmPose arm = closed_form::arm_pose(m, theta_q[0], theta_q[1], theta_q[2]);
-      for (int w = 0; w < wrist.count; ++w) {
-        theta.tail<3>() = wrist.theta[static_cast<std::size_t>(w)];
-        q.tail<3>() = closed_form::urdf_angles(m, theta).tail<3>();
-        bool wrist_inside = true;
-        for (int j = 3; j < kJointCount; ++j) {
-          q[j] = wrap_angle(q[j]);
-          if (within_limits_of != nullptr) {
-            wrist_inside = wrist_inside && unwrap_into_limits(m.limits[static_cast<std::size_t>(j)],
-                                                              (*within_limits_of)[j], q[j]);
-          }
-        }
-        if (!wrist_inside) {
-          rejected_by_limits = true;
-          continue;
-        }
-        const Eigen::Isometry3d fk =
-            closed_form::tool_pose(arm, closed_form::model_angles(m, q), m.wrist_T_tool);
-        const double e_p = (fk.translation() - base_T_tool.translation()).norm();
-        const double e_r = rotation_error(fk.linear(), target_R);
-        if (!(e_p <= kIkFkCheckPosition_m && e_r <= kIkFkCheckRotation_rad)) continue;
-        const auto n = static_cast<std::size_t>(out.count++);
-        out.q[n] = q;
-        errors.position_m[n] = e_p;
-        errors.rotation_rad[n] = e_r;
-      }
+      c.sign = s == 0 ? 1.0 : -1.0;
+      c.order = static_cast<int>(2 * s + e);
+      ++out.count;
     }
   }
-  if (out.count > 0) return IkStatus::kOk;
-  return rejected_by_limits ? IkStatus::kOutsideLimits : IkStatus::kUnreachable;
+  return IkStatus::kOk;
+}
+
+int wrist_solutions(const KinematicModel& m, const ArmCandidate& arm,
+                    const JointVector* within_limits_of, ArmSolutions& out,
+                    WristSolutions& wrist) noexcept {
+  const double t23 = arm.theta[1] + arm.theta[2];
+  const double s23 = std::sin(t23), c23 = std::cos(t23);
+  wrist.r36 = closed_form::base_R_3(arm.sign * out.s1, arm.sign * out.c1, s23, c23).transpose() *
+              out.base_R_wrist;
+  wrist_angles(out.theta4_hint, wrist);
+  int count = 0;
+  for (int w = 0; w < wrist.count; ++w) {
+    const auto b = static_cast<std::size_t>(w);
+    JointVector& q = wrist.q[static_cast<std::size_t>(count)];
+    q = arm.q;
+    if (joint_angle(m, 3, wrist.theta[b][0], within_limits_of, q[3]) &&
+        joint_angle(m, 4, wrist.theta[b][1], within_limits_of, q[4])) {
+      wrist.sincos[static_cast<std::size_t>(count++)] = wrist.sincos[b];
+    } else {
+      out.rejected_by_limits = true;
+    }
+  }
+  wrist.count = count;
+  return count;
+}
+
+bool complete_wrist(const KinematicModel& m, const JointVector* within_limits_of, ArmSolutions& out,
+                    WristSolutions& wrist, int i) noexcept {
+  const auto n = static_cast<std::size_t>(i);
+  const std::array<double, 4>& sc = wrist.sincos[n];
+  const double theta6 = completing_theta6(wrist.r36, sc[0], sc[1], sc[2], sc[3]);
+  if (joint_angle(m, 5, theta6, within_limits_of, wrist.q[n][5])) return true;
+  out.rejected_by_limits = true;
+  return false;
+}
+
+closed_form::ArmPose arm_of(const KinematicModel& m, const JointVector& q) noexcept {
+  const JointVector theta = closed_form::model_angles(m, q);
+  return closed_form::arm_pose(m, theta[0], theta[1], theta[2]);
+}
+
+bool passes_fk_check(const KinematicModel& m, const closed_form::ArmPose& arm, const JointVector& q,
+                     const Eigen::Isometry3d& base_T_tool, double& position_error_m,
+                     double& rotation_error_rad) noexcept {
+  const Eigen::Isometry3d fk =
+      closed_form::tool_pose(arm, closed_form::model_angles(m, q), m.wrist_T_tool);
+  position_error_m = (fk.translation() - base_T_tool.translation()).norm();
+  rotation_error_rad = rotation_error(fk.linear(), base_T_tool.linear());
+  return position_error_m <= kIkFkCheckPosition_m && rotation_error_rad <= kIkFkCheckRotation_rad;
 }
 
 }  // namespace detail
 
 InverseKinematics::InverseKinematics(const KinematicModel& model, const IkSelectionWeights& weights)
-    : kinematics_(model), weights_(weights) {}
+    : kinematics_(model), weights_(weights), elbow_phi_rad_(detail::elbow_phi(model)) {}
 
 IkStatus InverseKinematics::solve_all(const Eigen::Isometry3d& base_T_tool,
                                       const JointVector& q_hint, IkSolutions& out) const noexcept {
-  detail::CandidateErrors errors;
-  return detail::solve_candidates(kinematics_, base_T_tool, q_hint, out, errors, nullptr);
+  out.count = 0;
+  const KinematicModel& m = kinematics_.model();
+  detail::ArmSolutions arms;
+  const IkStatus status =
+      detail::arm_solutions(m, elbow_phi_rad_, base_T_tool, q_hint, nullptr, arms);
+  if (status != IkStatus::kOk) return status;
+  for (int a = 0; a < arms.count; ++a) {
+    const detail::ArmCandidate& arm = arms.arm[static_cast<std::size_t>(a)];
+    detail::WristSolutions wrist;
+    const int n = detail::wrist_solutions(m, arm, nullptr, arms, wrist);
+    const closed_form::ArmPose arm_pose = detail::arm_of(m, arm.q);
+    for (int w = 0; w < n; ++w) {
+      if (!detail::complete_wrist(m, nullptr, arms, wrist, w)) continue;
+      const JointVector& qw = wrist.q[static_cast<std::size_t>(w)];
+      double e_p = 0.0, e_r = 0.0;
+      if (detail::passes_fk_check(m, arm_pose, qw, base_T_tool, e_p, e_r)) {
+        out.q[static_cast<std::size_t>(out.count++)] = qw;
+      }
+    }
+  }
+  return out.count > 0 ? IkStatus::kOk : IkStatus::kUnreachable;
 }
 
 }  // namespace teleop::core
