@@ -33,14 +33,31 @@ AdaptiveBacklashResult AdaptiveBacklashCompensator::update(
   }
   const AdaptiveBacklashParams& p = params_;
   const double e = input.output_rad - y_r;
-  integral_ += e * dt;
-  const double omega = e + p.alpha * integral_;
-  const double switching = omega / (std::abs(omega) + p.switching_width_rad);
-  const double u_bar = y_r - p.k * omega - switching * d_hat_;
-  output.command_rad = chi_ * u_bar;
+  const auto command_at = [&](double integral, double& omega) {
+    omega = e + p.alpha * integral;
+    const double switching = omega / (std::abs(omega) + p.switching_width_rad);
+    return chi_ * (y_r - p.k * omega - switching * d_hat_);
+  };
+  const double lo = input.command_min_rad;
+  const double hi = input.command_max_rad;
+  double omega = 0.0;
+  double u = command_at(integral_ + e * dt, omega);
+  // u falls as ω rises (χ̂ > 0): a positive e·dt drives u down, a negative one up.
+  const bool outward = (u < lo && e > 0.0) || (u > hi && e < 0.0);
+  if (outward) {
+    u = command_at(integral_, omega);
+  } else {
+    integral_ += e * dt;
+  }
+  const bool saturated = u < lo || u > hi;
+  output.command_rad = std::clamp(u, lo, hi);
+  output.saturated = saturated;
   // The estimates move after the command that used them: the tick's command is the law's u(t).
-  chi_ = std::clamp(chi_ - p.delta1 * y_r * omega * dt, p.chi_min, p.chi_max);
-  d_hat_ = std::clamp(d_hat_ + p.delta2 * std::abs(omega) * dt, 0.0, p.disturbance_max_rad);
+  // While saturated the error is the motor's speed, not the plant's c or D: nothing to learn.
+  if (!saturated) {
+    chi_ = std::clamp(chi_ - p.delta1 * y_r * omega * dt, p.chi_min, p.chi_max);
+    d_hat_ = std::clamp(d_hat_ + p.delta2 * std::abs(omega) * dt, 0.0, p.disturbance_max_rad);
+  }
   output.error_rad = e;
   output.omega_rad = omega;
   output.chi = chi_;

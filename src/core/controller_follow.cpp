@@ -147,15 +147,18 @@ void Controller::adapt(const ControllerInput& input, ControllerOutput& output,
     // Without this tick's feedback the joint gets its reference and the law learns nothing.
     if (!params_.adaptive_joints[k] || !input.output_valid || !std::isfinite(y)) continue;
     // The law works on displacements from where following began: χ̂ scales those.
+    // Through a servo lag the law asks for steps of k·Δy when the play takes up; the motor can
+    // follow no faster than the guards allow, so the command saturates there instead of faulting
+    // (and the law, told so, does not wind up on the error it cannot remove meanwhile).
+    const double step = follow_max_step_[j];
     AdaptiveBacklashOutput law;
     const AdaptiveBacklashInput in{.reference_rad = q[j] - q_anchor_[j],
                                    .output_rad = y - q_anchor_[j],
-                                   .dt_s = params_.period_s};
+                                   .dt_s = params_.period_s,
+                                   .command_min_rad = q_goal_[j] - step - q_anchor_[j],
+                                   .command_max_rad = q_goal_[j] + step - q_anchor_[j]};
     if (adaptive_[k].update(in, law) != AdaptiveBacklashResult::kOk) continue;
-    // Through a servo lag the law asks for steps of k·Δy when the play takes up; the motor can
-    // follow no faster than the guards allow, so the command saturates there instead of faulting.
-    const double step = follow_max_step_[j];
-    q[j] = std::clamp(q_anchor_[j] + law.command_rad, q_goal_[j] - step, q_goal_[j] + step);
+    q[j] = q_anchor_[j] + law.command_rad;
     active = static_cast<std::uint8_t>(active | (1U << k));
   }
   output.adaptive_active = active;

@@ -2,6 +2,7 @@
 // one update against the equations, the projections, invalid input, a Lyapunov-like decrease on
 // a simple lagged plant, and seeded random inputs.
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -133,6 +134,65 @@ TEST(AdaptiveBacklash, LyapunovFunctionDecreasesOnASimpleLaggedPlant) {
   EXPECT_LT(v_second, 0.5 * v0);
   EXPECT_LE(v_end, v_second);
   EXPECT_LT(std::abs(out.error_rad), 1e-3);  // the output settles on the reference
+}
+
+// A step the command can only slew toward (at most kSlew a tick, as the controller's guards
+// allow): clamped outside the law, as before, the error the slewing leaves is stored in ∫e and in
+// the estimates and comes back as an overshoot; given the bounds, the law holds ∫e and the
+// estimates while clamped and the output settles without one.
+struct SlewRun {
+  double overshoot_rad{0.0};       // the largest y − y_r past the reference after the step
+  double max_integral_rad_s{0.0};  // the largest |∫e| on the way
+  double final_error_rad{0.0};
+  double chi{0.0};
+  double d_hat{0.0};
+  int saturated_ticks{0};
+};
+
+SlewRun slew_step(bool bounds_to_law) {
+  constexpr double kSlew = 0.0028;    // [rad/tick] 0.9 × the URDF's 3.14 rad/s at 1 kHz
+  constexpr double kReference = 0.3;  // [rad] a step: some 107 ticks of slewing
+  AdaptiveBacklashCompensator law;
+  LaggedPlant plant;
+  plant.d = 0.0;
+  SlewRun run;
+  double last = 0.0;
+  AdaptiveBacklashOutput out;
+  for (int i = 0; i < 5000; ++i) {
+    AdaptiveBacklashInput in{.reference_rad = kReference, .output_rad = plant.y};
+    if (bounds_to_law) {
+      in.command_min_rad = last - kSlew;
+      in.command_max_rad = last + kSlew;
+    }
+    law.update(in, out);
+    const double u = std::clamp(out.command_rad, last - kSlew, last + kSlew);
+    if (u != out.command_rad || out.saturated) ++run.saturated_ticks;
+    last = u;
+    plant.step(u);
+    run.overshoot_rad = std::max(run.overshoot_rad, plant.y - kReference);
+    run.max_integral_rad_s = std::max(run.max_integral_rad_s, std::abs(law.error_integral_rad_s()));
+  }
+  run.final_error_rad = plant.y - kReference;
+  run.chi = law.chi();
+  run.d_hat = law.disturbance_rad();
+  return run;
+}
+
+TEST(AdaptiveBacklash, ASaturatedCommandDoesNotWindUpTheIntegralOrTheEstimates) {
+  constexpr double kOvershootTol = 0.01;  // [rad] against the 0.3 rad step (3 %)
+  constexpr double kSettledTol = 1e-4;    // [rad]
+  const SlewRun wound = slew_step(false);
+  const SlewRun held = slew_step(true);
+  ASSERT_GT(held.saturated_ticks, 100);  // it was saturated for the slew's hundred-odd ticks
+  // Clamped outside the law, the integral runs on through the slew and overshoots (0.117 rad).
+  EXPECT_GT(wound.overshoot_rad, 5.0 * kOvershootTol) << wound.max_integral_rad_s;
+  EXPECT_LT(held.overshoot_rad, kOvershootTol);
+  EXPECT_LT(held.max_integral_rad_s, 0.5 * wound.max_integral_rad_s);
+  EXPECT_NEAR(held.final_error_rad, 0.0, kSettledTol);
+  EXPECT_GE(held.chi, 0.5);
+  EXPECT_LE(held.chi, 2.0);
+  EXPECT_GE(held.d_hat, 0.0);
+  EXPECT_LE(held.d_hat, 0.1);
 }
 
 TEST(AdaptiveBacklash, RandomParametersAndInputsGiveFiniteBoundedOutputs) {

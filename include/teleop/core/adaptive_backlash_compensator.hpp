@@ -30,9 +30,15 @@
 //   c·χ̂·(k + Dmax/ε) ≤ 0.6·G; the defaults (the paper's k, α, δ1, δ2; ε = 0.05 rad, Dmax = 0.1 rad:
 //   k + Dmax/ε = 17) need τ ≥ 14 ms and a motor that is not speed-limited (a DYNAMIXEL at
 //   4.8 rad/s holds only k ≈ 2).
+// - The command saturates (the motor can follow no faster than the guards allow): u is clamped
+//   to the bounds the input gives, and while it is, ∫e does not grow in the direction that
+//   drives u further out, and χ̂ and D̂ do not adapt (conditional integration). Otherwise the
+//   error the motor cannot remove while it is saturated is stored in ∫e and in the estimates
+//   and released as an overshoot when the saturation ends.
 // Positions are displacements from the joint's home (u = y = y_r = 0 there): χ̂ scales u.
 
 #include <cstdint>
+#include <limits>
 
 namespace teleop::core {
 
@@ -53,6 +59,8 @@ struct AdaptiveBacklashInput {
   double reference_rad{0.0};  ///< y_r, the master's joint displacement from home [rad]
   double output_rad{0.0};     ///< y, the measured joint output's displacement from home [rad]
   double dt_s{0.001};         ///< time since the last update [s]
+  double command_min_rad{-std::numeric_limits<double>::infinity()};  ///< u's lower bound [rad]
+  double command_max_rad{std::numeric_limits<double>::infinity()};   ///< u's upper bound [rad]
 };
 
 struct AdaptiveBacklashOutput {
@@ -61,6 +69,7 @@ struct AdaptiveBacklashOutput {
   double omega_rad{0.0};        ///< ω = e + α·∫e [rad]
   double chi{1.0};              ///< χ̂ after this update [-]
   double disturbance_rad{0.0};  ///< D̂ after this update [rad]
+  bool saturated{false};  ///< u was clamped to its bounds: ∫e held outward, χ̂ and D̂ held
 };
 
 enum class AdaptiveBacklashResult : std::uint8_t {
