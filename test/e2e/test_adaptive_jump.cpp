@@ -1,6 +1,7 @@
 // The adaptive law on tracking-5mm's plant (the joints' output encoder on), through the daemon:
 // - A 5 mm master jump with compensation both, caught up at the follow path's speed, settles
-//   without a fault where the motors can follow the law's corrections.
+//   without a fault where the motors can follow the law's corrections, and within 0.5 s: the
+//   law holds its integral while the command saturates (wound up, it was still 28 mrad off then).
 // - With the experiment's motors (80 rad/s², the DYNAMIXEL's), the law at the paper's k = 15
 //   rings with the master standing still, no jump at all; at k = 2 it does not. The oscillation
 //   fault a jump was first blamed for is this ringing, which starts with following.
@@ -110,8 +111,8 @@ TEST(AdaptiveJumpE2e, AJumpWithBothCompensationsSettlesWhereTheMotorsCanFollow) 
   for (const std::vector<double>& row : r.log.rows) {
     if ((static_cast<unsigned>(row[flags]) & kJointSpeedLimited) != 0) ++limited;
   }
-  EXPECT_GT(limited, 20) << "ticks of catching up";  // Eq. 8 makes the 5 mm some 14 mm of X_a
-  EXPECT_LT(worst_error_p2p(r.log, 2.5), kSettledP2pRad);
+  EXPECT_GT(limited, 20) << "ticks of catching up";        // Eq. 8 makes the 5 mm some 14 mm of X_a
+  EXPECT_LT(worst_error_p2p(r.log, 1.5), kSettledP2pRad);  // 0.5 s after the jump
   std::filesystem::remove_all(dir);
 }
 
