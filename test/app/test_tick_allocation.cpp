@@ -29,7 +29,10 @@ LoadedConfig whole_pipeline(const std::vector<std::string>& more = {}) {
       "hardware.plant.output_encoder.enabled=true", "hardware.plant.output_encoder.joints=true",
       // The default impedance with both compensations presses the experiment's stiff encoder
       // past the 15 N force limit within a second; this test is about allocation, not force.
-      "safety.force_limit_N=200"};
+      "safety.force_limit_N=200",
+      // On the experiment's 80 rad/s² the law's k = 15 rings from the first tick (README,
+      // Adaptive compensation) and the oscillation detector may end the run: motors that follow.
+      "hardware.plant.max_acceleration_rad_s2=3000"};
   overrides.insert(overrides.end(), more.begin(), more.end());
   const LoadedConfig loaded = load_config(
       std::string(TELEOP_SOURCE_DIR) + "/config/experiments/tracking-5mm.yaml", overrides);
@@ -113,9 +116,7 @@ TEST(TickAllocation, AJumpAndTheEnableButtonAllocateNothing) {
                                     "2,0.005,0,0,0,0,0,1,0,0\n"
                                     "2.5,0.004,0,0,0,0,0,1,0,2\n"
                                     "10,0.004,0,0,0,0,0,1,0,2\n");
-  // The adaptive law alone, without the impedance: a 5 mm jump into the experiment's stiff
-  // encoder with Eq. 8 on top as well sets the loop ringing (an oscillation fault 1.4 s later),
-  // and this test is about allocation, not force.
+  // The adaptive law alone, without the impedance: this test is about allocation, not force.
   const LoadedConfig loaded = whole_pipeline(
       {"master.source=replay", "master.replay.path=" + csv, "master.require_enable=true",
        "impedance.enabled=false", "compensation.mode=adaptive"});
