@@ -23,10 +23,11 @@ AdaptiveBacklashResult AdaptiveBacklashCompensator::update(
   const double y_r = input.reference_rad;
   const double dt = input.dt_s;
   if (!std::isfinite(y_r) || !std::isfinite(input.output_rad) || !std::isfinite(dt) ||
-      !(dt > 0.0)) {
+      !(dt > 0.0) || !(input.command_min_rad <= input.command_max_rad)) {
     // Nothing to learn from: pass the reference through, as an uncompensated drive would.
     output.command_rad = std::isfinite(y_r) ? y_r : 0.0;
     output.error_rad = output.omega_rad = 0.0;
+    output.saturated = false;
     output.chi = chi_;
     output.disturbance_rad = d_hat_;
     return AdaptiveBacklashResult::kInvalidInput;

@@ -85,6 +85,12 @@ TEST(AdaptiveBacklash, InvalidInputPassesTheReferenceAndLearnsNothing) {
   EXPECT_EQ(law.update({.reference_rad = INFINITY, .output_rad = 0.1}, out),
             AdaptiveBacklashResult::kInvalidInput);
   EXPECT_EQ(out.command_rad, 0.0);  // nothing finite to pass on
+  EXPECT_EQ(
+      law.update(
+          {.reference_rad = 0.2, .output_rad = 0.1, .command_min_rad = 0.3, .command_max_rad = 0.1},
+          out),
+      AdaptiveBacklashResult::kInvalidInput);
+  EXPECT_FALSE(out.saturated);
   EXPECT_EQ(law.chi(), chi);
   EXPECT_EQ(law.error_integral_rad_s(), integral);
 }
@@ -209,11 +215,18 @@ TEST(AdaptiveBacklash, RandomParametersAndInputsGiveFiniteBoundedOutputs) {
     AdaptiveBacklashCompensator law(p);
     AdaptiveBacklashOutput out;
     for (int i = 0; i < 500; ++i) {
-      const AdaptiveBacklashInput in{.reference_rad = 4.0 * (unit(rng) - 0.5),
-                                     .output_rad = 4.0 * (unit(rng) - 0.5),
-                                     .dt_s = kDt * (0.5 + unit(rng))};
+      AdaptiveBacklashInput in{.reference_rad = 4.0 * (unit(rng) - 0.5),
+                               .output_rad = 4.0 * (unit(rng) - 0.5),
+                               .dt_s = kDt * (0.5 + unit(rng))};
+      if (i % 2 == 0) {  // every other tick, bounds somewhere around the reference
+        in.command_min_rad = in.reference_rad - unit(rng);
+        in.command_max_rad = in.command_min_rad + unit(rng);
+      }
       ASSERT_EQ(law.update(in, out), AdaptiveBacklashResult::kOk);
       ASSERT_TRUE(std::isfinite(out.command_rad)) << trial << " " << i;
+      ASSERT_GE(out.command_rad, in.command_min_rad);
+      ASSERT_LE(out.command_rad, in.command_max_rad);
+      ASSERT_TRUE(std::isfinite(law.error_integral_rad_s()));
       ASSERT_GE(out.chi, p.chi_min);
       ASSERT_LE(out.chi, p.chi_max);
       ASSERT_GE(out.disturbance_rad, 0.0);

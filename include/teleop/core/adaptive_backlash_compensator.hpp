@@ -74,7 +74,8 @@ struct AdaptiveBacklashOutput {
 
 enum class AdaptiveBacklashResult : std::uint8_t {
   kOk,            ///< command computed, estimates updated
-  kInvalidInput,  ///< non-finite input or dt ≤ 0: command = y_r, state unchanged
+  kInvalidInput,  ///< non-finite input, dt ≤ 0 or no command between the bounds: command = y_r,
+                  ///< state unchanged
 };
 
 class AdaptiveBacklashCompensator {
