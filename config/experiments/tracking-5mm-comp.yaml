@@ -54,7 +54,7 @@ hardware:
       # The same cable pair on every joint, calibrated so that the uncompensated run and the
       # Table II-compensated run both hold; the stiffnesses, the encoder's spring and its preload
       # are 16x (and the load-dependent play 1/16x) the first fit, which keeps every displacement
-      # and sets the loop stiffness to Fig. 7(e)'s (docs/plant-recalibration.md gives both).
+      # and sets the loop stiffness to Fig. 7(e)'s (docs/plant.md gives both).
       backlash_rad: [0.019, 0.019, 0.019, 0.019, 0.019, 0.019]
       slope: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
       stiffness_Nm_per_rad: [44.8, 44.8, 44.8, 44.8, 44.8, 44.8]

@@ -43,7 +43,7 @@ class CompensatedTracking : public ::testing::Test {
   hw::sim::TendonSheathPlantParams plant_;
 };
 
-// The figures, for the calibration notes (docs/plant-recalibration.md).
+// The figures, for the calibration notes (docs/plant.md, its calibration).
 void report(const char* name, const testing::TrackingResult& r) {
   std::printf(
       "%s: peak error %.3f mm, dead input %.3f mm, stroke %.2f … %.2f mm, "
