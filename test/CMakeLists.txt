@@ -37,7 +37,8 @@ if(TELEOP_HAVE_TSAN AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
     ${CMAKE_CURRENT_SOURCE_DIR}/support/allocation_probe.cpp
     ${TELEOP_SOURCE_DIR}/src/io/telemetry_log.cpp
     ${TELEOP_SOURCE_DIR}/src/io/telemetry_columns.cpp
-    ${TELEOP_SOURCE_DIR}/src/io/output_file.cpp)
+    ${TELEOP_SOURCE_DIR}/src/io/output_file.cpp
+    ${TELEOP_SOURCE_DIR}/src/core/file_kind.cpp)
   target_include_directories(teleop_tsan_tests PRIVATE ${TELEOP_SOURCE_DIR}/include)
   target_link_libraries(teleop_tsan_tests PRIVATE Eigen3::Eigen GTest::gtest_main Threads::Threads)
   target_compile_definitions(teleop_tsan_tests PRIVATE

@@ -5,9 +5,15 @@
 
 #include <gtest/gtest.h>
 
-#include "../support/adaptive_joint_loop.hpp"
+#include <teleop/hw/sim/single_joint_bench.hpp>
 
 namespace teleop::testing {
+
+using hw::sim::conduit_bench;
+using hw::sim::JointLoopParams;
+using hw::sim::JointLoopResult;
+using hw::sim::run_joint_loop;
+
 namespace {
 
 // The paper: 0.2669 rad peak-to-peak error without compensation, 0.0874 rad with the law (3×),

@@ -11,10 +11,15 @@
 #include <gtest/gtest.h>
 
 #include <teleop/core/adaptive_stability.hpp>
-
-#include "../support/adaptive_joint_loop.hpp"
+#include <teleop/hw/sim/single_joint_bench.hpp>
 
 namespace teleop::testing {
+
+using hw::sim::conduit_bench;
+using hw::sim::JointLoopParams;
+using hw::sim::JointLoopResult;
+using hw::sim::run_joint_loop;
+
 namespace {
 
 constexpr double kScoreFrom_s = 10.0;

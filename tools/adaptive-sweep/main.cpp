@@ -11,7 +11,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "adaptive_joint_loop.hpp"
+#include <teleop/hw/sim/single_joint_bench.hpp>
 
 namespace {
 
@@ -22,7 +22,7 @@ constexpr double kScoreTo_s = 30.0;           // one period of the mixed motion 
 }  // namespace
 
 int main(int argc, char** argv) {
-  teleop::testing::JointLoopParams base = teleop::testing::conduit_bench();
+  teleop::hw::sim::JointLoopParams base = teleop::hw::sim::conduit_bench();
   CLI::App cli{
       "adaptive-sweep: the adaptive backlash law's stability region on the plant's joint model.\n"
       "Runs the cable-conduit paper's single-joint bench with and without the law over the gain "
@@ -53,19 +53,19 @@ int main(int argc, char** argv) {
   for (std::size_t i = 0; i < gains.size(); ++i) std::printf("---|");
   std::printf("\n");
   for (const double lag : lags) {
-    teleop::testing::JointLoopParams off = base;
+    teleop::hw::sim::JointLoopParams off = base;
     off.servo.time_constant_s = lag;
     off.adaptive = false;
-    const double p2p_off = teleop::testing::run_joint_loop(off).p2p_rad(kScoreFrom_s, kScoreTo_s);
+    const double p2p_off = teleop::hw::sim::run_joint_loop(off).p2p_rad(kScoreFrom_s, kScoreTo_s);
     for (const double slope : slopes) {
       std::printf("| %g ms | %g |", lag * 1e3, slope);
       for (const double k : gains) {
-        teleop::testing::JointLoopParams on = off;
+        teleop::hw::sim::JointLoopParams on = off;
         on.adaptive = true;
         on.law.k = k;
         on.law.switching_width_rad = kSwitchingWidth_rad;
         on.law.disturbance_max_rad = slope * kSwitchingWidth_rad;
-        const auto r = teleop::testing::run_joint_loop(on);
+        const auto r = teleop::hw::sim::run_joint_loop(on);
         if (!r.finite) {
           std::printf(" diverged |");
           continue;
