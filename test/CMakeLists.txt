@@ -7,7 +7,8 @@ teleop_test(teleop_app_tests   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp   $
 # The allocation probe's own tests: every kind of allocation is caught.
 teleop_test(teleop_support_tests SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 # End-to-end: the built executables, run as a user would.
-teleop_test(teleop_e2e_tests   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/e2e/*.cpp   LIBS teleop_core)
+# teleop_io: the UDP master's datagram encoder, for the tests that send to a running teleopd.
+teleop_test(teleop_e2e_tests   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/e2e/*.cpp   LIBS teleop_core teleop_io)
 # teleop-kin is run by test/model/test_teleop_kin_tool.cpp: build it with the model tests.
 if(TARGET teleop-kin AND TARGET teleop_model_tests)
   add_dependencies(teleop_model_tests teleop-kin)

@@ -30,6 +30,7 @@ std::unique_ptr<core::MasterSource> make_udp_master(const LoadedConfig& config) 
   p.port = m.udp_port;
   p.check = core::master_check_params(config.config.mapping, 1.0 / config.config.loop.rate_hz,
                                       m.max_age_s);
+  p.session_takeover_s = config.config.safety.limits.master_timeout_s;
   try {
     return std::make_unique<io::udp::UdpMaster>(p);
   } catch (const std::runtime_error& e) {

@@ -348,6 +348,10 @@ TickAction TeleopTick::on_tick(std::uint64_t tick, double time_s) noexcept {
   // Live gains take effect at this tick boundary, before this tick's goal is computed.
   if (gains_.read(pending_gains_)) {
     controller_.retune(pending_gains_);
+    // The source's jump check is the mapping's step limit at its scales: it takes them too.
+    if (master_ != nullptr) {
+      master_->rescale(pending_gains_.scale_position, pending_gains_.scale_rotation);
+    }
     gains_applied_.store(pending_gains_.sequence, std::memory_order_release);
   }
   handle_requests(measured);

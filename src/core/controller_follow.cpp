@@ -24,8 +24,9 @@ ControllerStatus Controller::follow_step(const ControllerInput& input, Controlle
       adapt(input, output, q);
       return ControllerStatus::kOk;
     }
-    if (!joint_engaged_) {
+    if (!joint_engaged_ || input.master.session != joint_session_) {
       const int j = params_.master_joint;
+      joint_session_ = input.master.session;  // a new sender session re-anchors, as a clutch
       joint_offset_rad_ = q_reference_[j] - q_anchor_[j] - input.master.joint_rad;
       joint_engaged_ = true;
       output.mapping_flags = kMappingReanchored;

@@ -23,6 +23,7 @@ void MasterSlaveMapping::anchor(const MasterSample& master) noexcept {
   master_anchor_ = master.pose;
   slave_anchor_ = target_;
   anchored_ = true;
+  anchored_session_ = master.session;
 }
 
 void MasterSlaveMapping::update(const MappingInput& input, MappingOutput& output) noexcept {
@@ -44,8 +45,8 @@ void MasterSlaveMapping::update(const MappingInput& input, MappingOutput& output
     output.base_T_target = target_;
     return;
   }
-  if (!anchored_) {
-    anchor(input.master);
+  if (!anchored_ || input.master.session != anchored_session_) {
+    anchor(input.master);  // a new sender session starts where the slave is, as after a clutch
     output.flags |= kMappingReanchored;
   }
   output.flags |= kMappingFollowing;

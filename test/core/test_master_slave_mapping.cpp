@@ -47,6 +47,30 @@ TEST(MasterSlaveMapping, EngagingAnywhereDoesNotMoveTheSlave) {
   EXPECT_TRUE((out.flags & kMappingReanchored) != 0);
 }
 
+// issue 18: a new sender session (a UDP bridge that restarted, or took over from a silent one)
+// re-anchors like a clutch press: its first pose, 10 mm from the last one, does not move the
+// slave; its motion from there on does.
+TEST(MasterSlaveMapping, ANewMasterSessionReanchorsInsteadOfJumping) {
+  MasterSlaveMapping m(unlimited());
+  m.reset(slave_home());
+  MappingOutput out;
+  MappingInput in = at({0.0, 0.0, 0.0});
+  in.master.session = 1;
+  m.update(in, out);
+  in.master.pose.translation().x() = 0.001;
+  m.update(in, out);
+  const Eigen::Vector3d followed = out.base_T_target.translation();
+  EXPECT_NEAR(followed.x(), slave_home().translation().x() + 0.001, kTol);
+  in.master.session = 2;
+  in.master.pose.translation().x() = 0.011;
+  m.update(in, out);
+  EXPECT_TRUE((out.flags & kMappingReanchored) != 0);
+  EXPECT_TRUE(out.base_T_target.translation().isApprox(followed, kTol));
+  in.master.pose.translation().x() = 0.012;
+  m.update(in, out);
+  EXPECT_NEAR(out.base_T_target.translation().x(), followed.x() + 0.001, kTol);
+}
+
 TEST(MasterSlaveMapping, ScalesAndRegistersTheMastersIncrement) {
   MappingParams p = unlimited();
   p.scale_position = 0.5;

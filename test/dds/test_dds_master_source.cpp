@@ -151,5 +151,24 @@ TEST_F(DdsMasterSourceTest, APublisherThatGoesAwayAndComesBackIsFollowedAgain) {
   EXPECT_EQ(source.counts().accepted, 2U);
 }
 
+// mapping.scale_position set live reaches the jump check: a move that is legal at s_p = 1 is a
+// jump at 10 (10× the slave motion), and legal again once the scale is back at 1.
+TEST_F(DdsMasterSourceTest, ALiveScaleReachesTheJumpCheck) {
+  io::dds::Participant peer_participant(test_options());
+  MasterPeer peer(peer_participant);
+  ASSERT_TRUE(wait_until([&] { return peer.matched(); }));
+  const double now = wall_now_s();
+  peer.pose({0.0, 0.0, 0.0}, {0, 0, 0, 1}, now);
+  ASSERT_TRUE(reads_position(0.0));
+  // 0.5 mm in 1 ms: the slave moves 0.5 mm a tick at s_p = 1, 5 mm at s_p = 10 (limit 2 mm).
+  source.rescale(10.0, 1.0);
+  peer.pose({0.0005, 0.0, 0.0}, {0, 0, 0, 1}, now + 0.001);
+  ASSERT_TRUE(wait_until([&] { return rejected(MasterReject::kJump) == 1U; }));
+  source.rescale(1.0, 1.0);
+  peer.pose({0.0005, 0.0, 0.0}, {0, 0, 0, 1}, now + 0.002);
+  EXPECT_TRUE(reads_position(0.0005));
+  EXPECT_EQ(rejected(MasterReject::kJump), 1U);
+}
+
 }  // namespace
 }  // namespace teleop::test

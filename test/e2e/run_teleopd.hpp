@@ -42,6 +42,8 @@ class Process {
   void signal(int signo) const;
   /// The file the child's stdout goes to (kCaptured), readable while it runs.
   [[nodiscard]] const std::string& stdout_path() const { return out_path_; }
+  /// The file the child's stderr goes to, readable while it runs.
+  [[nodiscard]] const std::string& stderr_path() const { return err_path_; }
   /// Waits up to timeout_s; a child still running then is killed (timed_out = true).
   RunResult wait(double timeout_s);
 

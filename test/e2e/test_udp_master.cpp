@@ -21,6 +21,7 @@
 #include "output_checks.hpp"
 #include "run_teleopd.hpp"
 #include "telemetry_csv.hpp"
+#include "udp_daemon.hpp"
 
 namespace teleop::e2e {
 namespace {
@@ -33,29 +34,6 @@ const std::string kSender = std::string(TELEOP_SOURCE_DIR) + "/tools/udp-master/
 constexpr double kAmplitudeM = 0.003;
 constexpr double kStale = static_cast<double>(core::ControllerStatus::kMasterStale);
 constexpr double kOk = static_cast<double>(core::ControllerStatus::kOk);
-
-// A UDP port nothing on 127.0.0.1 uses now (the system's pick, released for teleopd).
-int free_udp_port() {
-  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  socklen_t n = sizeof a;
-  // NOLINTBEGIN(cppcoreguidelines-pro-type-reinterpret-cast): the sockets API's own casts
-  ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
-  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &n);
-  // NOLINTEND(cppcoreguidelines-pro-type-reinterpret-cast)
-  ::close(fd);
-  return ntohs(a.sin_port);
-}
-
-double peak_to_peak(const Csv& csv, std::size_t col, std::size_t from, std::size_t to) {
-  const auto [lo, hi] =
-      std::minmax_element(csv.rows.begin() + static_cast<std::ptrdiff_t>(from),
-                          csv.rows.begin() + static_cast<std::ptrdiff_t>(to),
-                          [col](const auto& a, const auto& b) { return a[col] < b[col]; });
-  return (*hi)[col] - (*lo)[col];
-}
 
 double correlation(const Csv& csv, std::size_t a, std::size_t b, std::size_t from, std::size_t to) {
   double ma = 0.0, mb = 0.0;

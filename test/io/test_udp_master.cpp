@@ -1,88 +1,17 @@
 // The UDP master over a real socket on 127.0.0.1: good datagrams reach read(), every kind of bad
 // one is refused and counted under its reason and never replaces the last good sample.
 
-#include <arpa/inet.h>
 #include <chrono>
 #include <limits>
-#include <netinet/in.h>
 #include <stdexcept>
-#include <sys/socket.h>
 #include <thread>
-#include <unistd.h>
-#include <vector>
 
 #include <gtest/gtest.h>
 
-#include <teleop/io/udp/udp_master.hpp>
+#include "udp_sender.hpp"
 
 namespace teleop::io::udp {
 namespace {
-
-// Only so a broken receiver fails instead of hanging; nothing here measures time.
-constexpr auto kGiveUpAfter = std::chrono::seconds(10);
-
-class Sender {
- public:
-  explicit Sender(std::uint16_t port) : fd_(::socket(AF_INET, SOCK_DGRAM, 0)) {
-    to_.sin_family = AF_INET;
-    to_.sin_port = htons(port);
-    to_.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  }
-  ~Sender() { ::close(fd_); }
-  Sender(const Sender&) = delete;
-  Sender& operator=(const Sender&) = delete;
-  Sender(Sender&&) = delete;
-  Sender& operator=(Sender&&) = delete;
-
-  void send(std::span<const std::uint8_t> bytes) {
-    // NOLINTNEXTLINE(cppcoreguidelines-pro-type-reinterpret-cast): the sockets API's own cast
-    const auto* to = reinterpret_cast<const sockaddr*>(&to_);
-    ASSERT_EQ(::sendto(fd_, bytes.data(), bytes.size(), 0, to, sizeof to_),
-              static_cast<ssize_t>(bytes.size()));
-  }
-  void send(const MasterDatagram& d) {
-    std::array<std::uint8_t, kMasterDatagramBytes> bytes{};
-    encode(d, bytes);
-    send(bytes);
-  }
-
- private:
-  int fd_;
-  sockaddr_in to_{};
-};
-
-// A pose at x on the sender's clock now, the sequence given.
-MasterDatagram datagram(std::uint32_t sequence, double x) {
-  MasterDatagram d;
-  d.session = 42;
-  d.sequence = sequence;
-  d.stamp_s = monotonic_now_s();
-  d.position_m = {x, 0.0, 0.0};
-  return d;
-}
-
-UdpMasterCounts wait_for_datagrams(const UdpMaster& master, std::uint64_t n) {
-  const auto give_up = std::chrono::steady_clock::now() + kGiveUpAfter;
-  UdpMasterCounts c = master.counts();
-  while (c.datagrams < n && std::chrono::steady_clock::now() < give_up) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    c = master.counts();
-  }
-  return c;
-}
-
-UdpMasterParams loopback_any_port() {
-  UdpMasterParams p;
-  p.port = 0;
-  return p;
-}
-
-std::size_t at(DatagramReject r) {
-  return static_cast<std::size_t>(r);
-}
-std::size_t at(core::MasterReject r) {
-  return static_cast<std::size_t>(r);
-}
 
 TEST(UdpMaster, HasNoSampleUntilTheFirstGoodDatagram) {
   UdpMaster master(loopback_any_port());
@@ -117,10 +46,11 @@ TEST(UdpMaster, EveryBadDatagramIsRefusedAndCountedByReason) {
   MasterDatagram long_q = datagram(4, 0.002);
   long_q.quaternion_xyzw = {0.0, 0.0, 0.0, 2.0};
   sender.send(long_q);
-  sender.send(datagram(6, 0.5));  // 0.5 m in a few ms: a jump; sequence 5 lost
+  sender.send(datagram(6, 0.5));    // 0.5 m in a few ms: a jump; sequence 5 never sent
+  sender.send(datagram(7, 0.001));  // good again: the numbers before it are judged now
 
-  const UdpMasterCounts c = wait_for_datagrams(master, 9);
-  EXPECT_EQ(c.datagrams, 9U);
+  const UdpMasterCounts c = wait_for_datagrams(master, 10);
+  EXPECT_EQ(c.datagrams, 10U);
   EXPECT_EQ(c.malformed[at(DatagramReject::kShort)], 1U);
   EXPECT_EQ(c.malformed[at(DatagramReject::kWrongMagic)], 1U);
   EXPECT_EQ(c.malformed[at(DatagramReject::kWrongVersion)], 1U);
@@ -129,19 +59,21 @@ TEST(UdpMaster, EveryBadDatagramIsRefusedAndCountedByReason) {
   EXPECT_EQ(c.check.rejected[at(core::MasterReject::kNonFinite)], 1U);
   EXPECT_EQ(c.check.rejected[at(core::MasterReject::kNonUnitQuaternion)], 1U);
   EXPECT_EQ(c.check.rejected[at(core::MasterReject::kJump)], 1U);
-  EXPECT_EQ(c.lost, 2U);  // 2 never came well-formed, 5 never came
-  EXPECT_EQ(c.check.accepted, 1U);
+  EXPECT_EQ(c.lost, 2U);  // 2 never came well-formed, 5 never came; 3, 4, 6 came, refused
+  EXPECT_EQ(c.check.accepted, 2U);
   EXPECT_EQ(c.receive_errors, 0U);
 
   core::MasterSample s;
   master.read(10.0, s);
   ASSERT_TRUE(s.valid);
-  EXPECT_EQ(s.pose.translation().x(), 0.001);  // still the one good sample
+  EXPECT_EQ(s.pose.translation().x(), 0.001);  // only ever the good samples
   EXPECT_LE(s.stamp_s, 10.0);                  // received before now, in the caller's time
 }
 
 TEST(UdpMaster, TheNewestGoodSampleWinsAndARestartedSenderIsTakenAgain) {
-  UdpMaster master(loopback_any_port());
+  UdpMasterParams p = loopback_any_port();
+  p.session_takeover_s = 0.02;
+  UdpMaster master(p);
   Sender sender(master.port());
   for (std::uint32_t i = 1; i <= 20; ++i) sender.send(datagram(i, 1e-4 * i));
   const UdpMasterCounts burst = wait_for_datagrams(master, 20);
@@ -154,6 +86,8 @@ TEST(UdpMaster, TheNewestGoodSampleWinsAndARestartedSenderIsTakenAgain) {
   EXPECT_DOUBLE_EQ(s.pose.translation().x(), 20e-4);
   EXPECT_FALSE(s.enabled);  // bit 1 not sent: the enable button is released
 
+  // Silent for longer than the takeover time (a pause; nothing timed is asserted).
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
   MasterDatagram restarted = datagram(1, 30e-4);  // sequence from 1 again, a new session
   restarted.session = 43;
   restarted.buttons = kButtonClutch | kButtonEnable | 0x10U;
@@ -162,6 +96,7 @@ TEST(UdpMaster, TheNewestGoodSampleWinsAndARestartedSenderIsTakenAgain) {
   EXPECT_EQ(c.sessions, 2U);
   EXPECT_EQ(c.replayed, 0U);
   master.read(0.0, s);
+  EXPECT_EQ(s.session, 2U);  // the mapping re-anchors on it
   EXPECT_DOUBLE_EQ(s.pose.translation().x(), 30e-4);
   EXPECT_TRUE(s.clutch);
   EXPECT_TRUE(s.enabled);

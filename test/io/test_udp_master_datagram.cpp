@@ -9,7 +9,6 @@
 
 #include <teleop/io/udp/crc32.hpp>
 #include <teleop/io/udp/master_datagram.hpp>
-#include <teleop/io/udp/sequence_check.hpp>
 
 namespace teleop::io::udp {
 namespace {
@@ -136,23 +135,6 @@ TEST(MasterDatagram, FuzzNeverAcceptsGarbage) {
     MasterDatagram d;
     ASSERT_NE(decode(flipped, d), DatagramReject::kOk) << bit;
   }
-}
-
-TEST(SequenceCheck, RefusesReplaysCountsGapsAndRestartsWithANewSession) {
-  SequenceCheck s;
-  EXPECT_EQ(s.update(1, 100), SequenceResult::kNewSession);
-  EXPECT_EQ(s.update(1, 101), SequenceResult::kNext);
-  EXPECT_EQ(s.update(1, 101), SequenceResult::kReplayed);  // duplicate
-  EXPECT_EQ(s.update(1, 105), SequenceResult::kNext);      // 102..104 lost
-  EXPECT_EQ(s.update(1, 103), SequenceResult::kReplayed);  // late: older than 105
-  EXPECT_EQ(s.lost(), 3U);
-  EXPECT_EQ(s.update(2, 0), SequenceResult::kNewSession);  // the sender restarted
-  EXPECT_EQ(s.update(2, 1), SequenceResult::kNext);
-  EXPECT_EQ(s.sessions(), 2U);
-  SequenceCheck wrap;
-  EXPECT_EQ(wrap.update(9, 0xFFFFFFFFU), SequenceResult::kNewSession);
-  EXPECT_EQ(wrap.update(9, 0), SequenceResult::kNext);  // wraps at 2³²
-  EXPECT_EQ(wrap.lost(), 0U);
 }
 
 }  // namespace

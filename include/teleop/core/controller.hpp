@@ -243,8 +243,9 @@ class Controller {
   JointVector q_goal_{JointVector::Zero()};       // last goal's joints: step reference and IK seed
   JointVector q_anchor_{JointVector::Zero()};     // joints when following began: the law's origin
   JointVector q_reference_{JointVector::Zero()};  // last goal's y_r: the follow path's step origin
-  double joint_offset_rad_{0.0};  // joint space: the drive's re-anchoring after a hold [rad]
-  bool joint_engaged_{true};      // joint space: neither disabled nor clutched last tick
+  double joint_offset_rad_{0.0};    // joint space: the drive's re-anchoring after a hold [rad]
+  bool joint_engaged_{true};        // joint space: neither disabled nor clutched last tick
+  std::uint32_t joint_session_{0};  // joint space: the master's session at the last anchor
   JointVector goal_{JointVector::Zero()};  // last goal γ
 };
 

@@ -55,6 +55,12 @@ struct MasterCheckParams {
   double max_rotation_step_rad{0.02};    ///< slave rotation per tick, as MappingParams [rad]
 };
 
+/// The mapping's scales, which live tuning changes while the check runs.
+struct MasterCheckScales {
+  double position{1.0};  ///< s_p [-]
+  double rotation{1.0};  ///< s_r [-]
+};
+
 /// The check's parameters from the mapping's (scales and step limits), the tick and a max age.
 [[nodiscard]] MasterCheckParams master_check_params(const MappingParams& mapping, double tick_s,
                                                     double max_age_s) noexcept;
@@ -77,6 +83,11 @@ class MasterSampleCheck {
   /// Forgets the last accepted sample (a sender that restarted): the next one has nothing to be
   /// ordered or jump-checked against. The counts stay.
   void reset() noexcept { has_last_ = false; }
+  /// The mapping's scales changed (live tuning): the jump limit follows them from the next sample.
+  void rescale(const MasterCheckScales& scales) noexcept {
+    params_.scale_position = scales.position;
+    params_.scale_rotation = scales.rotation;
+  }
 
   [[nodiscard]] const MasterCheckCounts& counts() const noexcept { return counts_; }
   [[nodiscard]] const MasterCheckParams& params() const noexcept { return params_; }

@@ -2,8 +2,9 @@
 // Incremental master → slave mapping (dental paper, Fig. 3; as in the dVRK):
 //   P′ = P′₀ + s_p·R_reg·(P − P₀),   R′ = (R_reg·ΔR_s·R_regᵀ)·R′₀,   ΔR = R·R₀ᵀ,
 // ΔR_s the master's rotation since the anchor with its rotation vector scaled by s_r. The anchors
-// (P₀, R₀ on the master, P′₀, R′₀ on the slave) are taken on enable, on a clutch release and on a
-// change of scale, so none of them makes the slave jump. While the master is not enabled (its
+// (P₀, R₀ on the master, P′₀, R′₀ on the slave) are taken on enable, on a clutch release, on a
+// change of scale and on a new sender session (MasterSample::session), so none of them makes the
+// slave jump. While the master is not enabled (its
 // deadman released) or clutched the target holds. Then a per-tick step limit and a
 // workspace box bound the target X_s.
 
@@ -70,6 +71,7 @@ class MasterSlaveMapping {
   Eigen::Isometry3d master_anchor_{Eigen::Isometry3d::Identity()};
   Eigen::Isometry3d slave_anchor_{Eigen::Isometry3d::Identity()};
   bool anchored_{false};
+  std::uint32_t anchored_session_{0};  // the master's session the anchors were taken in
 };
 
 }  // namespace teleop::core

@@ -24,7 +24,10 @@ struct MasterSample {
   bool enabled{true};
   std::uint32_t buttons{0};  ///< other buttons, bit i = button i (pass-through)
   double joint_rad{0.0};     ///< joint-space drive: the driven joint's displacement [rad]
-  bool valid{false};         ///< false until the source has produced a sample
+  /// The source's count of sender sessions it took (UDP): a change re-anchors the mapping, as a
+  /// clutch press and release do, so a new sender never moves the slave by where it starts.
+  std::uint32_t session{0};
+  bool valid{false};  ///< false until the source has produced a sample
 };
 
 class MasterSource {
@@ -40,6 +43,10 @@ class MasterSource {
   /// allocation, no lock, no exception. A source with nothing new leaves stamp_s old, so the
   /// controller's watchdog sees its age.
   virtual void read(double time_s, MasterSample& sample) noexcept = 0;
+  /// The mapping's scales changed (live tuning), called on the loop thread at the tick boundary
+  /// that applies them: a source that judges samples against them (the jump check) takes them.
+  /// Wait-free; nothing to do for a source that checks nothing.
+  virtual void rescale(double /*scale_position*/, double /*scale_rotation*/) noexcept {}
 };
 
 }  // namespace teleop::core

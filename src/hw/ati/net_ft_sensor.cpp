@@ -69,11 +69,11 @@ void NetFtSensor::configure() {
                         " s (expected 36-byte records after a start request)");
   }
   stats_ = {};
-  have_sequence_ = false;
+  sequence_ = {};
 }
 
 void NetFtSensor::activate() {
-  have_sequence_ = false;
+  sequence_.restart();
   behind_run_ = 0;
   fault_seen_ = false;
   last_record_s_ = now_s();  // the silence timer starts now
@@ -122,13 +122,18 @@ bool NetFtSensor::drain(RdtRecord& record) noexcept {
       ++stats_.malformed;
       continue;
     }
-    if (have_sequence_) {
-      const std::int32_t d = sequence_difference(r.rdt_sequence, last_sequence_);
-      if (d == 0) {
-        ++stats_.duplicates;
-        continue;
-      }
-      if (d < 0) {
+    if (sequence_.started()) {
+      const std::int32_t d = sequence_.distance(r.rdt_sequence);
+      if (d <= 0) {
+        // A reordered record (one counted lost, arriving late) is counted once, as reordered,
+        // and dropped: the newer record is already taken, and an older wrench must not replace
+        // it. A duplicate is dropped; anything else behind is stale, or the start of a new count.
+        const core::SequenceOrder order = sequence_.judge(r.rdt_sequence);
+        if (order == core::SequenceOrder::kReordered) continue;
+        if (d == 0) {
+          ++stats_.duplicates;
+          continue;
+        }
         const bool rising =
             behind_run_ == 0 || sequence_difference(r.rdt_sequence, behind_last_) > 0;
         behind_run_ = rising ? behind_run_ + 1 : 1;
@@ -138,19 +143,20 @@ bool NetFtSensor::drain(RdtRecord& record) noexcept {
           continue;
         }
         ++stats_.restarts;  // a new count: taken up from this record
+        sequence_.restart();
       } else if (d > kMaxGap) {
         ++stats_.restarts;
-      } else {
-        stats_.lost += static_cast<std::uint64_t>(d - 1);
+        sequence_.restart();
       }
     }
     behind_run_ = 0;
-    have_sequence_ = true;
-    last_sequence_ = r.rdt_sequence;
+    sequence_.take(r.rdt_sequence);
     ++stats_.records;
     record = r;
     taken = true;
   }
+  stats_.lost = sequence_.lost();
+  stats_.reordered = sequence_.reordered();
   return taken;
 }
 
@@ -163,7 +169,7 @@ HwResult NetFtSensor::read(FtReading& reading) noexcept {
     if (now - last_record_s_ < params_.silence_timeout_s) return HwResult::kOk;
     if (now - last_request_s_ >= params_.resend_interval_s) {
       send(RdtCommand::kStartRealtime);  // the box may have lost the request, or rebooted
-      have_sequence_ = false;            // a new stream counts from 1 again
+      sequence_.restart();               // a new stream counts from 1 again
       last_request_s_ = now;
       ++stats_.resends;
     }
@@ -189,14 +195,14 @@ HwResult NetFtSensor::read(FtReading& reading) noexcept {
 RecoverResult NetFtSensor::recover() noexcept {
   if (!active_) return RecoverResult::kNothingToRecover;
   if (!fault_seen_) return RecoverResult::kNothingToRecover;
-  have_sequence_ = false;
+  sequence_.restart();
   behind_run_ = 0;
   const bool answered = await_record();
   last_request_s_ = now_s();
   if (!answered) return RecoverResult::kFailed;
   // The record is not handed out: the loop's next read() takes the newest as usual, and a
   // record whose status is still a fault faults again there.
-  have_sequence_ = false;  // this stream's next record is accepted whatever its number
+  sequence_.restart();  // this stream's next record is accepted whatever its number
   last_record_s_ = now_s();
   fault_seen_ = false;
   return RecoverResult::kRecovered;

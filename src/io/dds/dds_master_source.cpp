@@ -59,6 +59,8 @@ DdsMasterSource::~DdsMasterSource() {
 void DdsMasterSource::receive_main() noexcept {
   while (!stop_.load(std::memory_order_acquire)) {
     readers_->wake.wait(kStopPoll);
+    core::MasterCheckScales scales;
+    if (scales_.read(scales)) check_.rescale(scales);
     // Buttons first: a pose taken in the same wake carries the newest buttons.
     const bool buttons_changed = take_buttons();
     if (!take_poses() && buttons_changed && latest_.sample.valid) mailbox_.publish(latest_);
@@ -138,6 +140,10 @@ void DdsMasterSource::read(double time_s, core::MasterSample& sample) noexcept {
   // Stamped on the loop's clock by its true age, so a silent master ages in every state.
   const double age_s = std::max(0.0, steady_s() - taken_.receive_steady_s);
   sample.stamp_s = time_s - age_s;
+}
+
+void DdsMasterSource::rescale(double scale_position, double scale_rotation) noexcept {
+  scales_.publish({scale_position, scale_rotation});
 }
 
 MasterInputCounts DdsMasterSource::counts() const noexcept {

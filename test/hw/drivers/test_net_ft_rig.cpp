@@ -111,9 +111,12 @@ TEST(NetFtRig, DroppedDuplicatedAndReorderedRecordsAreCounted) {
   const Seen seen = ticks(ft, 900);
   EXPECT_EQ(seen.timeout, 0);
   const auto& s = ft.stats();
-  EXPECT_EQ(s.lost, 4U + 2U) << "4 dropped; a reordered pair's older record arrives late";
+  // issue 18: a reordered pair's older record counted lost (when the newer came) and stale (when
+  // it came after): now once, as reordered, and dropped (the newer one was taken first).
+  EXPECT_EQ(s.lost, 4U) << "the 4 dropped";
   EXPECT_EQ(s.duplicates, 3U);
-  EXPECT_EQ(s.stale, 2U);
+  EXPECT_EQ(s.reordered, 2U);
+  EXPECT_EQ(s.stale, 0U);
 }
 
 TEST(NetFtRig, StatusBitsAreADeviceFault) {

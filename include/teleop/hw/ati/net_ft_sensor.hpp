@@ -1,9 +1,11 @@
 #pragma once
 // The ATI mini45 behind a Net F/T box, over RDT/UDP. configure() checks the box answers;
 // activate() starts real-time streaming; each read() drains the socket without blocking, keeps
-// the newest record by the signed difference of rdt_sequence (duplicates and late records
-// dropped, gaps counted as losses), resends the start request while nothing comes, and reports
-// a timeout once the box has been silent for silence_timeout_s.
+// the newest record by the signed difference of rdt_sequence (core::SequenceWindow: duplicates
+// and late records dropped, gaps counted as losses, and a record that was counted lost and
+// arrives late counted once, as reordered, and dropped: the newer one is already taken), resends
+// the start request while nothing comes, and reports a timeout once the box has been silent for
+// silence_timeout_s.
 //
 // The RDT sequence starts again at 1 when the box reboots (and with each new stream): a record
 // far behind the last accepted one is then not late but the first of a new count. The driver
@@ -15,6 +17,7 @@
 #include <cstdint>
 #include <string>
 
+#include <teleop/core/sequence_window.hpp>
 #include <teleop/hw/ati/net_ft_params.hpp>
 #include <teleop/hw/ati/rdt_codec.hpp>
 #include <teleop/hw/device_report.hpp>
@@ -25,9 +28,10 @@ namespace teleop::hw::ati {
 /// Counters, written by read() only (the loop thread); read them once the loop has stopped.
 struct NetFtStats {
   std::uint64_t records{0};        ///< records accepted
-  std::uint64_t lost{0};           ///< records missing between accepted ones
+  std::uint64_t lost{0};           ///< records missing between accepted ones, never received
   std::uint64_t duplicates{0};     ///< records with the last accepted sequence again
-  std::uint64_t stale{0};          ///< records older than the last accepted one
+  std::uint64_t reordered{0};      ///< records that came after a newer one: dropped, not lost
+  std::uint64_t stale{0};          ///< other records older than the last accepted one
   std::uint64_t malformed{0};      ///< datagrams that are not one record
   std::uint64_t resends{0};        ///< start requests resent while silent
   std::uint64_t status_faults{0};  ///< accepted records whose status is a fault
@@ -72,11 +76,10 @@ class NetFtSensor final : public ForceTorqueSensor {
   NetFtParams params_;
   int fd_{-1};
   bool active_{false};
-  bool have_sequence_{false};
-  std::uint32_t last_sequence_{0};
-  int behind_run_{0};             // records in a row behind last_sequence_, rising
-  std::uint32_t behind_last_{0};  // the newest of them
-  bool fault_seen_{false};        // read() returned a fault since the last recover()
+  core::SequenceWindow sequence_;  // the RDT sequence: newest taken, lost and reordered
+  int behind_run_{0};              // records in a row behind the newest taken, rising
+  std::uint32_t behind_last_{0};   // the newest of them
+  bool fault_seen_{false};         // read() returned a fault since the last recover()
   double last_record_s_{0.0};
   double last_request_s_{0.0};
   NetFtStats stats_{};

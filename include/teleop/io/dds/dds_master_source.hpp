@@ -52,6 +52,8 @@ class DdsMasterSource final : public core::MasterSource {
   /// Loop thread. The newest accepted pose, stamped time_s minus its age since it was received,
   /// so a silent master ages and the controller's watchdog holds it; not valid before the first.
   void read(double time_s, core::MasterSample& sample) noexcept override;
+  /// Loop thread: the jump check takes the mapping's live scales (on the receive thread).
+  void rescale(double scale_position, double scale_rotation) noexcept override;
 
   /// Any thread: a snapshot of the counts.
   [[nodiscard]] MasterInputCounts counts() const noexcept;
@@ -70,6 +72,7 @@ class DdsMasterSource final : public core::MasterSource {
   core::MasterSampleCheck check_;
   std::unique_ptr<Readers> readers_;
   core::LatestValue<Received> mailbox_;
+  core::LatestValue<core::MasterCheckScales> scales_;  // loop thread → receive thread
   // Receive-thread state.
   Received latest_{};
   std::uint64_t buttons_taken_{0};
