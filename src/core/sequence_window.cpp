@@ -22,6 +22,7 @@ SequenceOrder SequenceWindow::judge(std::uint32_t sequence) noexcept {
 void SequenceWindow::take(std::uint32_t sequence) noexcept {
   if (!started_) {
     received_.fill(false);
+    beyond_marked_ = 0;
     received_[slot(sequence)] = true;
     started_ = true;
     first_ = sequence;
@@ -36,6 +37,12 @@ void SequenceWindow::take(std::uint32_t sequence) noexcept {
   for (std::int32_t i = 1; i <= known; ++i) {
     if (received_[slot(newest_ + static_cast<std::uint32_t>(i))]) --skipped;
   }
+  // Marked numbers beyond the ahead half are only counted: once the newest has passed the
+  // furthest of them, none was lost.
+  if (beyond_marked_ > 0 && static_cast<std::int32_t>(sequence - beyond_newest_) >= 0) {
+    skipped -= std::min(skipped, beyond_marked_);
+    beyond_marked_ = 0;
+  }
   lost_ += skipped;
   // The slots of numbers the window never covered (those entering the ahead half, and any
   // jumped past beyond it) start unreceived: from newest + 64 down, d of them at most.
@@ -49,7 +56,15 @@ void SequenceWindow::take(std::uint32_t sequence) noexcept {
 
 void SequenceWindow::mark(std::uint32_t sequence) noexcept {
   const std::int32_t d = distance(sequence);
-  if (started_ && d > 0 && d <= kWindow) received_[slot(sequence)] = true;
+  if (!started_ || d <= 0) return;
+  if (d <= kWindow) {
+    received_[slot(sequence)] = true;
+    return;
+  }
+  if (beyond_marked_ == 0 || static_cast<std::int32_t>(sequence - beyond_newest_) > 0) {
+    beyond_newest_ = sequence;
+  }
+  ++beyond_marked_;
 }
 
 }  // namespace teleop::core

@@ -45,6 +45,11 @@ TEST(SequenceWindow, AMarkedNumberIsNeitherLostNorInTheWay) {
   EXPECT_EQ(w.lost(), 0U);  // 12 was received
   EXPECT_EQ(w.reordered(), 0U);
   EXPECT_EQ(w.judge(106), SequenceOrder::kNewer);  // the good 106 is taken as ever
+  // A long run refused downstream (a second of stale datagrams), then a good one: none lost.
+  w.take(106);
+  for (std::uint32_t s = 107; s < 400; ++s) w.mark(s);
+  w.take(400);
+  EXPECT_EQ(w.lost(), 0U);
 }
 
 TEST(SequenceWindow, WrapsAtTwoToThe32AndRestartsAFreshStream) {

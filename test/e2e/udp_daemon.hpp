@@ -59,7 +59,7 @@ class DatagramSender {
   void send(double x, double stamp_offset_s = 0.0) {
     send_numbered(++sequence_, x, io::udp::monotonic_now_s() + stamp_offset_s);
   }
-  /// A datagram with the number and stamp given (the session's count moves on to it).
+  /// A datagram with the number and stamp given (the session's count stays where it is).
   void send_numbered(std::uint32_t sequence, double x, double stamp_s) {
     io::udp::MasterDatagram d;
     d.session = session_;
@@ -74,8 +74,9 @@ class DatagramSender {
     ASSERT_EQ(::sendto(fd_, bytes.data(), bytes.size(), 0, to, sizeof to_),
               static_cast<ssize_t>(bytes.size()));
     ++sent_;
-    if (static_cast<std::int32_t>(sequence - sequence_) > 0) sequence_ = sequence;
   }
+  /// The next send() is numbered sequence + 1.
+  void resume_after(std::uint32_t sequence) noexcept { sequence_ = sequence; }
   [[nodiscard]] std::uint32_t sequence() const noexcept { return sequence_; }
   [[nodiscard]] std::uint64_t sent() const noexcept { return sent_; }
 

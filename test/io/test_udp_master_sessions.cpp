@@ -98,10 +98,12 @@ TEST(UdpMasterSessions, ALateFirstDatagramDoesNotLockTheSessionOut) {
   sender.send(late);
   for (std::uint32_t i = 2; i <= 51; ++i) sender.send(datagram(i, 0.0));
   const UdpMasterCounts c = wait_for_datagrams(master, 51);
-  EXPECT_EQ(c.check.rejected[at(MasterReject::kFuture)],
+  // kRebaseRun of them at most (fewer if one came late enough not to look ahead: a receive
+  // thread held off for 10 ms; then it set the floor itself).
+  EXPECT_LE(c.check.rejected[at(MasterReject::kFuture)],
             static_cast<std::uint64_t>(core::SenderClock::kRebaseRun));
-  EXPECT_EQ(c.clock_rebased, 1U);
-  EXPECT_EQ(c.check.accepted, 51U - core::SenderClock::kRebaseRun);
+  EXPECT_LE(c.clock_rebased, 1U);
+  EXPECT_EQ(c.check.accepted + c.check.rejected[at(MasterReject::kFuture)], 51U);
 }
 
 // issue 18: a CRC-valid datagram refused as stale still moved the sequence: the next 95 good

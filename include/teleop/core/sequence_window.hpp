@@ -55,6 +55,8 @@ class SequenceWindow {
   std::uint32_t first_{0};  // the stream's first number: anything before it is kOld
   std::uint32_t newest_{0};
   std::array<bool, kSlots> received_{};  // by slot(number): received (taken, marked or late)
+  std::uint64_t beyond_marked_{0};       // marked further ahead than kWindow (a long refused run)
+  std::uint32_t beyond_newest_{0};       // the furthest of them
   std::uint64_t lost_{0};
   std::uint64_t reordered_{0};
 };
