@@ -112,3 +112,4 @@ teleop_test(teleop_servo_id_tests SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/servo_id/*
 if(TARGET teleop_servo_id_tests)
   add_dependencies(teleop_servo_id_tests teleop-servo-id rig-sim)
 endif()
+add_subdirectory(soak)

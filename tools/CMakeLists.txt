@@ -9,7 +9,8 @@ add_subdirectory(teleop-servo-id)
 # The Python tools (Debian's python3; plot-run also python3-matplotlib), copied beside the
 # executables so that build/release/bin on PATH gives every tool the documents use.
 set(TELEOP_SCRIPT_TOOLS ${CMAKE_CURRENT_SOURCE_DIR}/udp-master/udp-master
-    ${CMAKE_CURRENT_SOURCE_DIR}/plot-run ${CMAKE_CURRENT_SOURCE_DIR}/fit-compensation)
+    ${CMAKE_CURRENT_SOURCE_DIR}/plot-run ${CMAKE_CURRENT_SOURCE_DIR}/fit-compensation
+    ${CMAKE_CURRENT_SOURCE_DIR}/soak ${CMAKE_CURRENT_SOURCE_DIR}/rt-compare)
 foreach(script IN LISTS TELEOP_SCRIPT_TOOLS)
   get_filename_component(name ${script} NAME)
   configure_file(${script} ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/${name} COPYONLY)

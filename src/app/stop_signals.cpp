@@ -103,7 +103,13 @@ void install_stop_handlers() {
   sigemptyset(&stop.sa_mask);
   stop.sa_flags = SA_RESTART;
   for (const int signo : kStopSignals) install(signo, stop);
-  for (int signo = SIGRTMIN; signo <= SIGRTMAX; ++signo) install(signo, stop);
+  for (int signo = SIGRTMIN; signo <= SIGRTMAX; ++signo) {
+    // A real-time signal the runtime keeps for itself (valgrind takes the highest) is refused
+    // with EINVAL: nobody else can send it to us, so there is nothing to stop on.
+    if (sigaction(signo, &stop, nullptr) != 0 && errno != EINVAL) {
+      throw std::system_error(errno, std::generic_category(), "sigaction");
+    }
+  }
 
   struct sigaction reload {};
   reload.sa_handler = on_reload_signal;
