@@ -25,11 +25,13 @@ TendonSheathJoint::TendonSheathJoint(const TendonSheathParams& params) noexcept
     : params_(params),
       bend_angle_rad_(params.reference_bend_angle_rad),
       backlash_rad_(params.backlash_rad),
-      stiffness_(params.stiffness_Nm_per_rad) {}
+      stiffness_(params.stiffness_Nm_per_rad),
+      capstan_gain_(std::exp(params.friction_coefficient * params.reference_bend_angle_rad)) {}
 
 void TendonSheathJoint::set_bend_angle(double bend_angle_rad) noexcept {
   bend_angle_rad_ = bend_angle_rad;
   const double mu = params_.friction_coefficient;
+  capstan_gain_ = std::exp(mu * bend_angle_rad);
   const double x_ref = mu * params_.reference_bend_angle_rad;
   const double x = mu * bend_angle_rad;
   const double s = std::clamp(params_.friction_backlash_share, 0.0, 1.0);

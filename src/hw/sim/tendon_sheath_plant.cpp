@@ -142,9 +142,8 @@ void TendonSheathPlant::motor_state(MotorState& state) const noexcept {
     state.position_rad[i] = servos_[k].reported_position_rad();
     state.velocity_rad_s[i] = servos_[k].velocity_rad_s();
     // The motor holds the cable's load, grown by the sheath's friction e^(μφ) on the way.
-    const double mu_phi = joints_[k].params().friction_coefficient * joints_[k].bend_angle_rad();
     const double motor_torque =
-        -truth_.joint_load_Nm[i] * std::exp(mu_phi) / params_.transmission.ratio[i];
+        -truth_.joint_load_Nm[i] * joints_[k].capstan_gain() / params_.transmission.ratio[i];
     state.current_A[i] = motor_torque / kXm430TorqueConstant_Nm_per_A;
     state.hardware_error[k] = 0;
   }

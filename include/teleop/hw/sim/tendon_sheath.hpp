@@ -73,6 +73,8 @@ class TendonSheathJoint {
   [[nodiscard]] double compliance_rad_per_Nm() const noexcept { return 1.0 / stiffness_; }
   [[nodiscard]] double far_end_rad() const noexcept { return y_; }  ///< y [rad]
   [[nodiscard]] double bend_angle_rad() const noexcept { return bend_angle_rad_; }
+  /// e^(μφ): the motor side's cable tension over the far end's (the capstan equation).
+  [[nodiscard]] double capstan_gain() const noexcept { return capstan_gain_; }
   [[nodiscard]] const TendonSheathParams& params() const noexcept { return params_; }
 
  private:
@@ -81,6 +83,7 @@ class TendonSheathJoint {
   double backlash_rad_;
   double stiffness_;
   double friction_scale_{1.0};  // h(μφ)/h(μφ_ref): how the friction part of a play scales
+  double capstan_gain_;         // e^(μφ), kept with φ: the plant reads it every tick
   double anchor_rad_{0.0};      // input and output at reset: the slope scales displacements from it
   double y_narrow_{0.0};        // far end behind the narrow play
   double y_wide_{0.0};          // far end behind the wide play
