@@ -121,20 +121,28 @@ teleop_test(teleop_seam_tests SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/seams/*.cpp
 # project built for the targets it runs: docs/development.md, Sanitizers, says what each covers,
 # what it leaves out and why, and what it costs. Off in an already sanitized build (the presets)
 # and with -DTELEOP_SANITIZER_RUNS=OFF.
-option(TELEOP_SANITIZER_RUNS "ctest builds and runs the ASan+UBSan and TSan subsets" ON)
-if(TELEOP_SANITIZER_RUNS AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+set(TELEOP_SANITIZER_RUNS "asan;tsan" CACHE STRING
+  "The sanitized copies the release ctest builds and runs (asan, tsan; OFF: none)")
+set(sanitizer_runs ${TELEOP_SANITIZER_RUNS})
+if(sanitizer_runs STREQUAL "ON")  # a build folder from when this was a switch
+  set(sanitizer_runs asan tsan)
+endif()
+if(sanitizer_runs AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   include(TeleopSanitizerRuns)
   # TSan's shadow memory needs address-space randomisation off on some kernels (see the script).
   set(aslr ${CMAKE_CURRENT_SOURCE_DIR}/support/run_without_aslr.sh)
   # The parsers and byte handling (UDP datagram, CSV rows, Protocol 2.0, RDT, the serial port)
   # and the allocation probe, in-process.
+  if("asan" IN_LIST sanitizer_runs)
   teleop_sanitizer_run(asan
     FLAGS "-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
     TARGETS teleop_io_tests teleop_hw_drivers_tests teleop_support_tests
     TESTS "." TIMEOUT 900
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0;UBSAN_OPTIONS=print_stacktrace=1")
+  endif()
   # Every thread the daemon runs beside the loop: the seam tests, the drivers' bus and F/T
   # threads against rig-sim, the UDP master's receive thread and the log writer.
+  if("tsan" IN_LIST sanitizer_runs)
   teleop_sanitizer_run(tsan
     FLAGS "-fsanitize=thread -fno-omit-frame-pointer"
     TARGETS teleop_seam_tests teleop_hw_drivers_tests teleop_io_tests
@@ -144,4 +152,5 @@ if(TELEOP_SANITIZER_RUNS AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
     EXCLUDE "DynamixelRig.StartsFollowsGoalsAndReportsTheStateAge|DynamixelFaults.ALateReplyIsATimeoutAndDoesNotConfuseTheNextCycle"
     TESTS "." TIMEOUT 900 WRAPPER ${aslr}
     ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1 second_deadlock_stack=1 suppressions=${CMAKE_CURRENT_SOURCE_DIR}/seams/tsan.supp")
+  endif()
 endif()
