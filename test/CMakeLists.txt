@@ -120,7 +120,8 @@ teleop_test(teleop_seam_tests SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/seams/*.cpp
 # ASan + UBSan and TSan, started by this ctest (CI's one command), each a sanitized copy of the
 # project built for the targets it runs: docs/development.md, Sanitizers, says what each covers,
 # what it leaves out and why, and what it costs. Off in an already sanitized build (the presets)
-# and with -DTELEOP_SANITIZER_RUNS=OFF.
+# and with -DTELEOP_SANITIZER_RUNS=OFF. Each runs the GoogleTest tests of its targets ("Suite.Name":
+# the targets not built there have only a *_NOT_BUILT placeholder, and the script tests no dot).
 set(TELEOP_SANITIZER_RUNS "asan;tsan" CACHE STRING
   "The sanitized copies the release ctest builds and runs (asan, tsan; OFF: none)")
 set(sanitizer_runs ${TELEOP_SANITIZER_RUNS})
@@ -137,7 +138,7 @@ if(sanitizer_runs AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   teleop_sanitizer_run(asan
     FLAGS "-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
     TARGETS teleop_io_tests teleop_hw_drivers_tests teleop_support_tests
-    TESTS "." TIMEOUT 900
+    TESTS "\\." TIMEOUT 900
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0;UBSAN_OPTIONS=print_stacktrace=1")
   endif()
   # Every thread the daemon runs beside the loop: the seam tests, the drivers' bus and F/T
@@ -150,7 +151,7 @@ if(sanitizer_runs AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
     # motors never reaching the goal; likely (not verified) the bus fell silent for longer than
     # the motors' 100 ms watchdog in TSan's slowdown, so rig-sim's motors held, as real ones do.
     EXCLUDE "DynamixelRig.StartsFollowsGoalsAndReportsTheStateAge|DynamixelFaults.ALateReplyIsATimeoutAndDoesNotConfuseTheNextCycle"
-    TESTS "." TIMEOUT 900 WRAPPER ${aslr}
+    TESTS "\\." TIMEOUT 900 WRAPPER ${aslr}
     ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1 second_deadlock_stack=1 suppressions=${CMAKE_CURRENT_SOURCE_DIR}/seams/tsan.supp")
   endif()
 endif()
