@@ -15,13 +15,12 @@
 
 #include <teleop/hw/ati/net_ft_sensor.hpp>
 #include <teleop/hw/dynamixel/dynamixel_bus.hpp>
-
-#include "rig_sim.hpp"
+#include <teleop/hw/rig_sim/rig_sim.hpp>
 
 namespace {
 
 namespace dxl = teleop::hw::dynamixel;
-namespace rs = teleop::rigsim;
+namespace rs = teleop::hw::rigsim;
 
 constexpr std::array<std::uint8_t, 6> kIds{1, 2, 3, 4, 5, 6};
 

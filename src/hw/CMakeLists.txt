@@ -12,5 +12,8 @@ foreach(driver IN LISTS TELEOP_HW_DRIVERS)
 endforeach()
 list(TRANSFORM TELEOP_HW_DRIVERS PREPEND teleop_hw_ OUTPUT_VARIABLE TELEOP_HW_DRIVER_TARGETS)
 
+# The simulated rig (rig-sim's library) speaks the drivers' protocols from the devices' side.
+add_subdirectory(rig_sim)
+
 teleop_library(teleop_hw SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
   PUBLIC teleop_core PRIVATE ${TELEOP_HW_DRIVER_TARGETS})

@@ -16,9 +16,9 @@
 #include <teleop/app/config.hpp>
 #include <teleop/app/config_plant.hpp>
 #include <teleop/app/daemon.hpp>
+#include <teleop/core/transmission.hpp>
 #include <teleop/hw/motor_ticks.hpp>
-
-#include "rig_sim.hpp"
+#include <teleop/hw/rig_sim/rig_sim.hpp>
 
 namespace {
 
@@ -37,7 +37,7 @@ std::vector<double> numbers(const std::string& text, char sep) {
 
 /// How the horns were assembled: each motor's raw reading at joint zero (2048, or 2048 plus a
 /// seeded offset within ±spread) and its direction; the line that says so ("" when nominal).
-std::string assemble_horns(teleop::rigsim::MotorChainParams& chain,
+std::string assemble_horns(teleop::hw::rigsim::MotorChainParams& chain,
                            const teleop::JointVector& offset_rad, int spread,
                            const std::vector<int>& reversed, std::uint64_t seed) {
   std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ULL);  // its own stream: latency draws unchanged
@@ -65,7 +65,7 @@ std::string assemble_horns(teleop::rigsim::MotorChainParams& chain,
 }  // namespace
 
 int main(int argc, char** argv) try {
-  namespace rs = teleop::rigsim;
+  namespace rs = teleop::hw::rigsim;
   namespace app = teleop::app;
   CLI::App cli{
       "rig-sim: simulated DYNAMIXEL X-series motors on a pseudo-terminal and a simulated ATI "
@@ -89,6 +89,8 @@ int main(int argc, char** argv) try {
   std::vector<std::string> faults;
   double duration = 0.0;
   std::string stats_json;
+  std::string wire_log;
+  int shutdown = -1;
   std::uint64_t seed = 1;
   int priority = 0;
   int factory_spread = -1;
@@ -127,6 +129,14 @@ int main(int argc, char** argv) try {
   cli.add_option("--fault", faults, "inject a fault, repeatable (see below)");
   cli.add_option("--duration", duration, "stop after this many seconds (0: until a signal)");
   cli.add_option("--stats-json", stats_json, "write the counters as JSON here at exit");
+  cli.add_option("--wire-log", wire_log,
+                 "write every goal, torque write and reboot each motor received as CSV here at "
+                 "exit (time_s,packet,id,kind,raw,motor_rad,result)");
+  cli.add_option("--shutdown", shutdown,
+                 "Shutdown (63) of every motor: the hardware errors that switch torque off and "
+                 "raise the alert (default 0x34: overheating, electrical shock, overload; 0x3D "
+                 "adds input voltage and motor encoder)")
+      ->check(CLI::Range(0, 255));
   cli.add_option("--seed", seed, "latency jitter (and --factory-zero) seed")->capture_default_str();
   cli.add_option("--factory-zero", factory_spread,
                  "motors as assembled, uncalibrated: with the arm at its zero pose (every joint "
@@ -152,6 +162,8 @@ int main(int argc, char** argv) try {
   teleop::JointVector plant_offset_rad =
       teleop::JointVector::Zero();  // the plant's motor angle at joint zero
   std::optional<teleop::core::KinematicModel> kinematic_model;
+  // A script on a config's arm starts where that arm rests: its home pose, as motor angles.
+  teleop::JointVector script_start_rad = teleop::JointVector::Zero();
   if (!config_paths.empty()) {
     const app::LoadedConfig loaded = app::load_config(config_paths, overrides);
     const app::Config& c = loaded.config;
@@ -164,6 +176,8 @@ int main(int argc, char** argv) try {
     p.ft.counts_per_torque = c.hardware.ft.counts_per_torque;
     plant_offset_rad = c.transmission.offset_rad;
     p.chain.joint_ratio.assign(c.transmission.ratio.begin(), c.transmission.ratio.end());
+    script_start_rad =
+        teleop::core::Transmission(c.transmission).motor_from_joint(c.controller.home_q_rad);
     if (motion.empty() && wrench.empty()) {
       kinematic_model = app::load_robot_model(loaded);
       teleop::hw::sim::TendonSheathPlantParams plant_p = app::plant_params(
@@ -176,6 +190,7 @@ int main(int argc, char** argv) try {
   }
   if (!plant) {
     rs::ScriptParams s;
+    s.start_rad = script_start_rad;
     if (motion.rfind("sine", 0) == 0) {
       const std::vector<double> v =
           numbers(motion.substr(std::min<std::size_t>(5, motion.size())), ':');
@@ -198,6 +213,8 @@ int main(int argc, char** argv) try {
   if (!ids.empty()) p.chain.ids.assign(ids.begin(), ids.end());
   if (model > 0) p.chain.model = static_cast<std::uint16_t>(model);
   p.chain.fast_sync_read = !no_fast;
+  if (shutdown >= 0) p.chain.shutdown = static_cast<std::uint8_t>(shutdown);
+  p.chain.record_wire = !wire_log.empty();
   if (baud > 0) p.baud = baud;
   const std::vector<double> lat = numbers(latency, ':');
   if (lat.size() != 2) throw std::invalid_argument("--latency: MIN:MAX in seconds");
@@ -237,6 +254,14 @@ int main(int argc, char** argv) try {
     out << stats << "\n";
     if (!out) {
       std::cerr << "rig-sim: --stats-json " << stats_json << ": write failed\n";
+      return 1;
+    }
+  }
+  if (!wire_log.empty()) {
+    std::ofstream out(wire_log);
+    rs::write_wire_csv(out, sim.wire());
+    if (!out) {
+      std::cerr << "rig-sim: --wire-log " << wire_log << ": write failed\n";
       return 1;
     }
   }

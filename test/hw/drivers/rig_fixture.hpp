@@ -10,34 +10,33 @@
 
 #include <teleop/hw/ati/net_ft_sensor.hpp>
 #include <teleop/hw/dynamixel/dynamixel_motor_set.hpp>
-
-#include "rig_sim.hpp"
+#include <teleop/hw/rig_sim/rig_sim.hpp>
 
 namespace teleop::test {
 
 struct RigOptions {
-  std::vector<std::string> faults;  ///< --fault specs
-  double latency_min_s{0.0};        ///< USB latency lower bound [s]
-  double latency_max_s{0.0};        ///< upper bound [s]
-  bool fast_sync_read{true};        ///< firmware with 0x8A
-  std::uint16_t model{1020};        ///< what the motors answer with
-  rigsim::ScriptParams script{};    ///< the scripted plant
-  int baud{4000000};                ///< emulated [bit/s]
+  std::vector<std::string> faults;    ///< --fault specs
+  double latency_min_s{0.0};          ///< USB latency lower bound [s]
+  double latency_max_s{0.0};          ///< upper bound [s]
+  bool fast_sync_read{true};          ///< firmware with 0x8A
+  std::uint16_t model{1020};          ///< what the motors answer with
+  hw::rigsim::ScriptParams script{};  ///< the scripted plant
+  int baud{4000000};                  ///< emulated [bit/s]
 };
 
 class RigThread {
  public:
   explicit RigThread(const RigOptions& options = {}) {
     for (const auto& f : options.faults) faults_.add(f);
-    rigsim::RigSimParams p;
+    hw::rigsim::RigSimParams p;
     p.chain.model = options.model;
     p.chain.fast_sync_read = options.fast_sync_read;
     p.latency_min_s = options.latency_min_s;
     p.latency_max_s = options.latency_max_s;
     p.baud = options.baud;
     p.ft.port = 0;  // any free port on 127.0.0.1
-    plant_ = std::make_unique<rigsim::ScriptedPlant>(options.script);
-    sim_ = std::make_unique<rigsim::RigSim>(p, *plant_, faults_);
+    plant_ = std::make_unique<hw::rigsim::ScriptedPlant>(options.script);
+    sim_ = std::make_unique<hw::rigsim::RigSim>(p, *plant_, faults_);
     thread_ = std::thread([this] { sim_->run(stop_); });
   }
   ~RigThread() { stop(); }
@@ -71,12 +70,12 @@ class RigThread {
     return p;
   }
   /// Counters are read after stop() (the rig thread owns them while running).
-  [[nodiscard]] const rigsim::RigSim& sim() const { return *sim_; }
+  [[nodiscard]] const hw::rigsim::RigSim& sim() const { return *sim_; }
 
  private:
-  rigsim::FaultSchedule faults_;
-  std::unique_ptr<rigsim::ScriptedPlant> plant_;
-  std::unique_ptr<rigsim::RigSim> sim_;
+  hw::rigsim::FaultSchedule faults_;
+  std::unique_ptr<hw::rigsim::ScriptedPlant> plant_;
+  std::unique_ptr<hw::rigsim::RigSim> sim_;
   std::atomic<bool> stop_{false};
   std::thread thread_;
 };

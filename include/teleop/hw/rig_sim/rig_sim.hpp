@@ -10,12 +10,12 @@
 #include <string>
 #include <vector>
 
-#include "fault_schedule.hpp"
-#include "motor_chain.hpp"
-#include "net_ft_server.hpp"
-#include "rig_plant.hpp"
+#include <teleop/hw/rig_sim/fault_schedule.hpp>
+#include <teleop/hw/rig_sim/motor_chain.hpp>
+#include <teleop/hw/rig_sim/net_ft_server.hpp>
+#include <teleop/hw/rig_sim/rig_plant.hpp>
 
-namespace teleop::rigsim {
+namespace teleop::hw::rigsim {
 
 struct RigSimParams {
   MotorChainParams chain;        ///< the motors
@@ -46,6 +46,8 @@ class RigSim {
   [[nodiscard]] const ChainCounters& motor_counters() const noexcept { return chain_.counters(); }
   [[nodiscard]] const NetFtCounters& ft_counters() const noexcept { return ft_.counters(); }
   [[nodiscard]] const MotorChain& chain() const noexcept { return chain_; }
+  /// What each motor received (MotorChainParams::record_wire).
+  [[nodiscard]] const std::vector<WireEvent>& wire() const noexcept { return chain_.wire(); }
   /// Every counter and fault as one JSON object.
   [[nodiscard]] std::string stats_json() const;
 
@@ -75,4 +77,4 @@ class RigSim {
   std::uint64_t late_deliveries_{0};
 };
 
-}  // namespace teleop::rigsim
+}  // namespace teleop::hw::rigsim

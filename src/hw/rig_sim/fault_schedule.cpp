@@ -1,15 +1,15 @@
-#include "fault_schedule.hpp"
-
 #include <array>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
 
-namespace teleop::rigsim {
+#include <teleop/hw/rig_sim/fault_schedule.hpp>
+
+namespace teleop::hw::rigsim {
 
 namespace {
 
-constexpr std::array<std::pair<const char*, FaultKind>, 14> kKinds{{
+constexpr std::array<std::pair<const char*, FaultKind>, 16> kKinds{{
     {"drop-reply", FaultKind::kDropReply},
     {"corrupt-crc", FaultKind::kCorruptCrc},
     {"late-reply", FaultKind::kLateReply},
@@ -24,6 +24,8 @@ constexpr std::array<std::pair<const char*, FaultKind>, 14> kKinds{{
     {"hand-move", FaultKind::kHandMove},
     {"ft-reboot", FaultKind::kFtReboot},
     {"skip-sequence", FaultKind::kSkipSequence},
+    {"torque-off", FaultKind::kTorqueOff},
+    {"power-cycle", FaultKind::kPowerCycle},
 }};
 
 // States rather than events: they last until `for` runs out.
@@ -133,8 +135,11 @@ Fault* FaultSchedule::take(FaultKind kind, int id, double now_s) noexcept {
 
 const char* fault_help() noexcept {
   return R"(Faults (--fault KIND[:key=value,...], repeatable):
-  motors:  drop-reply, corrupt-crc, late-reply (delay=S), silent, hw-error (bits=0x20),
-           wrong-model (model=N)
+  motors:  drop-reply, corrupt-crc (a burst: for=S), late-reply (delay=S), silent,
+           hw-error (bits=0x20; only bits the motors' Shutdown enables, see --shutdown),
+           wrong-model (model=N: what ping answers), torque-off (Torque Enable cleared behind
+           the host's back: no alert, goals still taken, the drive off), power-cycle (the
+           motor's supply drops: silent while it boots, then RAM at defaults, torque off)
   F/T:     drop-record, duplicate-record, reorder-records, status-bits (bits=0x80000000),
            stop-streaming, ft-reboot (for=S: the box restarts, then counts records from 1 and
            waits for a start request), skip-sequence (one record 1,000,000 ahead)
@@ -152,4 +157,4 @@ const char* fault_help() noexcept {
 )";
 }
 
-}  // namespace teleop::rigsim
+}  // namespace teleop::hw::rigsim

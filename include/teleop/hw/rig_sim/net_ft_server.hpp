@@ -11,10 +11,9 @@
 
 #include <teleop/core/types.hpp>
 #include <teleop/hw/ati/rdt_codec.hpp>
+#include <teleop/hw/rig_sim/fault_schedule.hpp>
 
-#include "fault_schedule.hpp"
-
-namespace teleop::rigsim {
+namespace teleop::hw::rigsim {
 
 struct NetFtServerParams {
   std::uint16_t port{hw::ati::kRdtPort};  ///< on 127.0.0.1; 0 = any free port
@@ -76,4 +75,4 @@ class NetFtServer {
   NetFtCounters counters_{};
 };
 
-}  // namespace teleop::rigsim
+}  // namespace teleop::hw::rigsim

@@ -1,12 +1,11 @@
-#include "motor_chain.hpp"
-
 #include <algorithm>
 #include <cmath>
 
 #include <teleop/hw/dynamixel/protocol.hpp>
 #include <teleop/hw/motor_ticks.hpp>
+#include <teleop/hw/rig_sim/motor_chain.hpp>
 
-namespace teleop::rigsim {
+namespace teleop::hw::rigsim {
 
 namespace dxl = hw::dynamixel;
 namespace addr = hw::dynamixel::address;
@@ -21,8 +20,6 @@ constexpr std::size_t kTableSize = 147;  // up to present temperature
 // is overheating, electrical shock and overload (e-Manual). Only those set Hardware Error
 // Status (70) and clear Torque Enable (64).
 constexpr std::uint16_t kShutdown = 63;
-constexpr std::uint8_t kShutdownDefault =
-    dxl::kErrorOverheating | dxl::kErrorElectricalShock | dxl::kErrorOverload;
 
 std::int32_t i32(const std::uint8_t* p) {
   return static_cast<std::int32_t>(dxl::le32(p));
@@ -46,7 +43,7 @@ MotorChain::MotorChain(MotorChainParams params, FaultSchedule& faults)
     m.table[8] = 3;                         // baud rate: 1 Mbps code
     m.table[addr::kReturnDelayTime] = 250;  // factory: 500 µs, which the driver must clear
     m.table[addr::kOperatingMode] = dxl::kOperatingModePosition;
-    m.table[kShutdown] = kShutdownDefault;
+    m.table[kShutdown] = params_.shutdown;
     reset_ram(m);
     motors_.push_back(m);
   }
@@ -134,8 +131,38 @@ void MotorChain::status(Motor& m, std::uint8_t result, std::span<const std::uint
   out.push_back(std::move(r));
 }
 
+void MotorChain::record(const Motor& m, std::uint16_t address, std::span<const std::uint8_t> data,
+                        std::uint8_t result, double now_s) {
+  if (!params_.record_wire) return;
+  const auto covers = [&](std::uint16_t a, std::size_t n) {
+    return address <= a && address + data.size() >= a + n;
+  };
+  WireEvent e{now_s, counters_.packets, m.id, WireKind::kGoal, 0, 0.0, result};
+  if (covers(addr::kTorqueEnable, 1)) {
+    e.kind = WireKind::kTorque;
+    e.raw = data[addr::kTorqueEnable - address];
+    wire_.push_back(e);
+  }
+  if (covers(addr::kGoalPosition, 4)) {
+    e.kind = WireKind::kGoal;
+    e.raw = i32(&data[addr::kGoalPosition - address]);
+    e.motor_rad = plant_rad(m, e.raw);
+    wire_.push_back(e);
+  }
+}
+
 std::uint8_t MotorChain::apply_write(Motor& m, std::uint16_t address,
-                                     std::span<const std::uint8_t> data) {
+                                     std::span<const std::uint8_t> data, double now_s) {
+  const std::uint8_t result = write_result(m, address, data);
+  record(m, address, data, result, now_s);
+  if (result != 0) return result;
+  std::copy(data.begin(), data.end(), m.table.begin() + address);
+  if (address == addr::kBusWatchdog && data[0] == 0) m.watchdog_tripped = false;
+  return 0;
+}
+
+std::uint8_t MotorChain::write_result(const Motor& m, std::uint16_t address,
+                                      std::span<const std::uint8_t> data) const noexcept {
   const auto r = [](dxl::ResultCode c) { return static_cast<std::uint8_t>(c); };
   if (address + data.size() > kTableSize) return r(dxl::ResultCode::kDataRangeError);
   const bool torque = m.table[addr::kTorqueEnable] != 0;
@@ -152,8 +179,6 @@ std::uint8_t MotorChain::apply_write(Motor& m, std::uint16_t address,
   if (m.watchdog_tripped && address == addr::kGoalPosition) {
     return r(dxl::ResultCode::kResultFail);  // until the host clears the watchdog
   }
-  std::copy(data.begin(), data.end(), m.table.begin() + address);
-  if (address == addr::kBusWatchdog && data[0] == 0) m.watchdog_tripped = false;
   return 0;
 }
 
@@ -189,13 +214,16 @@ void MotorChain::handle(const dxl::Packet& packet, double now_s, std::vector<Rep
       Motor* m = find(packet.id);
       if (m == nullptr) return;
       if (p.size() < 3) return status(*m, 5, {}, now_s, out);
-      const std::uint8_t result = apply_write(*m, dxl::le16(p.data()), p.subspan(2));
+      const std::uint8_t result = apply_write(*m, dxl::le16(p.data()), p.subspan(2), now_s);
       return status(*m, result, {}, now_s, out);
     }
     case dxl::Instruction::kReboot: {
       Motor* m = find(packet.id);
       if (m == nullptr) return;
       status(*m, 0, {}, now_s, out);
+      if (params_.record_wire) {
+        wire_.push_back({now_s, counters_.packets, m->id, WireKind::kReboot, 0, 0.0, 0});
+      }
       m->table[addr::kHardwareErrorStatus] = 0;
       reset_ram(*m);
       m->rebooting_until_s = now_s + params_.reboot_s;
@@ -211,7 +239,7 @@ void MotorChain::handle(const dxl::Packet& packet, double now_s, std::vector<Rep
         ++counters_.profile_writes;
       }
       for (std::size_t at = 4; at + n + 1 <= p.size(); at += n + 1U) {
-        if (Motor* m = find(p[at])) apply_write(*m, a, p.subspan(at + 1, n));
+        if (Motor* m = find(p[at])) apply_write(*m, a, p.subspan(at + 1, n), now_s);
       }
       return;
     }
@@ -265,6 +293,23 @@ void MotorChain::handle(const dxl::Packet& packet, double now_s, std::vector<Rep
   }
 }
 
+void MotorChain::disturb(Motor& m, double now_s) noexcept {
+  if (faults_.take(FaultKind::kTorqueOff, m.id, now_s) != nullptr) {
+    // Torque Enable cleared by someone else (another tool on the bus, a supply dip the motor
+    // rode out): no alert and no error, the motor still answers and takes goals into its RAM,
+    // but its drive is off and the horn rests where it is.
+    m.table[addr::kTorqueEnable] = 0;
+  }
+  if (faults_.take(FaultKind::kPowerCycle, m.id, now_s) != nullptr) {
+    // The motor's supply dropped and came back: silent while it boots, then the RAM area at
+    // its defaults (torque off, profile 0, watchdog off); the EEPROM (ID, return delay, mode)
+    // and the horn's position stay. A hardware error does not survive a power cycle.
+    m.table[addr::kHardwareErrorStatus] = 0;
+    reset_ram(m);
+    m.rebooting_until_s = now_s + params_.reboot_s;
+  }
+}
+
 hw::MotorCommand MotorChain::command() const noexcept {
   hw::MotorCommand c;
   for (std::size_t j = 0; j < motors_.size() && j < static_cast<std::size_t>(kJointCount); ++j) {
@@ -297,6 +342,7 @@ void MotorChain::update(const hw::MotorState& state, double now_s) noexcept {
     dxl::put_le32(&m.table[addr::kPresentPosition],
                   static_cast<std::uint32_t>(raw_ticks(m, state.position_rad[i])));
     move_by_hand(m, last_update_s_, now_s);
+    disturb(m, now_s);
     const std::uint8_t watchdog = m.table[addr::kBusWatchdog];
     if (watchdog != 0 && m.table[addr::kTorqueEnable] != 0 && !m.watchdog_tripped &&
         now_s - m.last_heard_s > watchdog * 0.02) {
@@ -314,4 +360,4 @@ void MotorChain::update(const hw::MotorState& state, double now_s) noexcept {
   last_update_s_ = now_s;
 }
 
-}  // namespace teleop::rigsim
+}  // namespace teleop::hw::rigsim

@@ -9,7 +9,7 @@
 #include <teleop/hw/motor_set.hpp>
 #include <teleop/hw/sim/tendon_sheath_plant.hpp>
 
-namespace teleop::rigsim {
+namespace teleop::hw::rigsim {
 
 class RigPlant {
  public:
@@ -71,4 +71,4 @@ class ScriptedPlant final : public RigPlant {
   Vector6d tare_{Vector6d::Zero()};
 };
 
-}  // namespace teleop::rigsim
+}  // namespace teleop::hw::rigsim

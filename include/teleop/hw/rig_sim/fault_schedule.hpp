@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace teleop::rigsim {
+namespace teleop::hw::rigsim {
 
 enum class FaultKind : std::uint8_t {
   kDropReply,        ///< a motor does not answer
@@ -25,6 +25,8 @@ enum class FaultKind : std::uint8_t {
   kHandMove,         ///< a hand turns a torque-off motor's joint by `angle` over `for` seconds
   kFtReboot,         ///< the F/T box reboots: deaf and silent, then counts from 1, not streaming
   kSkipSequence,     ///< one F/T record carries a sequence 1,000,000 ahead
+  kTorqueOff,        ///< a motor's Torque Enable is cleared behind the host's back
+  kPowerCycle,       ///< a motor loses power and boots again (RAM at its defaults)
 };
 
 struct Fault {
@@ -59,4 +61,4 @@ class FaultSchedule {
 /// The kinds and keys, for --help.
 [[nodiscard]] const char* fault_help() noexcept;
 
-}  // namespace teleop::rigsim
+}  // namespace teleop::hw::rigsim

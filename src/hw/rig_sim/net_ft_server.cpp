@@ -1,5 +1,3 @@
-#include "net_ft_server.hpp"
-
 #include <arpa/inet.h>
 #include <cerrno>
 #include <cmath>
@@ -10,7 +8,9 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
-namespace teleop::rigsim {
+#include <teleop/hw/rig_sim/net_ft_server.hpp>
+
+namespace teleop::hw::rigsim {
 
 namespace ati = hw::ati;
 
@@ -151,4 +151,4 @@ void NetFtServer::stream(const Wrench& wrench, std::uint32_t device_status, doub
   }
 }
 
-}  // namespace teleop::rigsim
+}  // namespace teleop::hw::rigsim

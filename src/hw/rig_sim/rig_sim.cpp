@@ -1,5 +1,3 @@
-#include "rig_sim.hpp"
-
 #include <algorithm>
 #include <array>
 #include <cerrno>
@@ -17,8 +15,9 @@
 
 #include <teleop/hw/dynamixel/packet_codec.hpp>
 #include <teleop/hw/dynamixel/serial_port.hpp>
+#include <teleop/hw/rig_sim/rig_sim.hpp>
 
-namespace teleop::rigsim {
+namespace teleop::hw::rigsim {
 
 namespace dxl = hw::dynamixel;
 
@@ -166,4 +165,4 @@ std::string RigSim::stats_json() const {
   return out.str();
 }
 
-}  // namespace teleop::rigsim
+}  // namespace teleop::hw::rigsim

@@ -1,9 +1,9 @@
-#include "rig_plant.hpp"
-
 #include <cmath>
 #include <numbers>
 
-namespace teleop::rigsim {
+#include <teleop/hw/rig_sim/rig_plant.hpp>
+
+namespace teleop::hw::rigsim {
 
 TendonPlant::TendonPlant(const core::KinematicModel& model,
                          const hw::sim::TendonSheathPlantParams& params)
@@ -54,4 +54,4 @@ void ScriptedPlant::tare() noexcept {
   tare_ << w.force_N, w.torque_Nm;
 }
 
-}  // namespace teleop::rigsim
+}  // namespace teleop::hw::rigsim

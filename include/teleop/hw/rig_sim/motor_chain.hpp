@@ -10,11 +10,12 @@
 #include <vector>
 
 #include <teleop/hw/dynamixel/packet_codec.hpp>
+#include <teleop/hw/dynamixel/protocol.hpp>
 #include <teleop/hw/motor_set.hpp>
+#include <teleop/hw/rig_sim/fault_schedule.hpp>
+#include <teleop/hw/rig_sim/wire_record.hpp>
 
-#include "fault_schedule.hpp"
-
-namespace teleop::rigsim {
+namespace teleop::hw::rigsim {
 
 struct MotorChainParams {
   std::vector<std::uint8_t> ids{1, 2, 3, 4, 5, 6};  ///< the chain, joint 1 first
@@ -30,6 +31,12 @@ struct MotorChainParams {
   /// Motor angle per joint angle of each joint, for a hand-move fault given in joint angle
   /// (empty: 1).
   std::vector<double> joint_ratio;
+  /// Shutdown (63, EEPROM) of every motor: which hardware errors switch torque off and set the
+  /// alert (the X series' factory value: overheating, electrical shock, overload).
+  std::uint8_t shutdown{dynamixel::kErrorOverheating | dynamixel::kErrorElectricalShock |
+                        dynamixel::kErrorOverload};
+  /// Keep a record of what every motor received (WireEvent), for a test of what reached them.
+  bool record_wire{false};
 };
 
 /// One reply (or a group, e.g. a sync read's) to put on the line after delay_s.
@@ -66,6 +73,8 @@ class MotorChain {
   void update(const hw::MotorState& state, double now_s) noexcept;
 
   [[nodiscard]] const ChainCounters& counters() const noexcept { return counters_; }
+  /// Every goal, torque write and reboot each motor received (empty unless record_wire).
+  [[nodiscard]] const std::vector<WireEvent>& wire() const noexcept { return wire_; }
   [[nodiscard]] bool torque_enabled(std::size_t joint) const noexcept;
   [[nodiscard]] std::uint8_t hardware_error(std::size_t joint) const noexcept;
   [[nodiscard]] std::size_t size() const noexcept { return motors_.size(); }
@@ -94,18 +103,28 @@ class MotorChain {
   void reset_ram(Motor& m) noexcept;
   Motor* find(std::uint8_t id) noexcept;
   /// A write from the host: the result code (0 ok).
-  std::uint8_t apply_write(Motor& m, std::uint16_t address, std::span<const std::uint8_t> data);
+  std::uint8_t apply_write(Motor& m, std::uint16_t address, std::span<const std::uint8_t> data,
+                           double now_s);
   void status(Motor& m, std::uint8_t result, std::span<const std::uint8_t> data, double now_s,
               std::vector<Reply>& out);
+  /// The result code a write would get (0: taken).
+  [[nodiscard]] std::uint8_t write_result(const Motor& m, std::uint16_t address,
+                                          std::span<const std::uint8_t> data) const noexcept;
   /// False when a fault swallows this motor's reply.
   bool answers(const Motor& m, double now_s) noexcept;
   std::uint8_t error_byte(const Motor& m, std::uint8_t result) const noexcept;
+  /// Into the wire record: what a write to address did to motor m.
+  void record(const Motor& m, std::uint16_t address, std::span<const std::uint8_t> data,
+              std::uint8_t result, double now_s);
+  /// The scheduled faults that act on a motor without a packet (power cycle, torque off).
+  void disturb(Motor& m, double now_s) noexcept;
 
   MotorChainParams params_;
   FaultSchedule& faults_;
   std::vector<Motor> motors_;
   ChainCounters counters_{};
+  std::vector<WireEvent> wire_;
   double last_update_s_{0.0};
 };
 
-}  // namespace teleop::rigsim
+}  // namespace teleop::hw::rigsim
