@@ -5,6 +5,7 @@ fresh table beside the test binaries when it differs; this replaces the document
 its header row to the first line that is not a table row) with that file.
 
   ctest --preset release -R 'Reference|FaultTable'   # writes build/release/bin/*.md on a mismatch
+  ctest --preset release -L fault_matrix             # the fault matrix's rows, then its table
   scripts/refresh-doc-tables.py                       # then run the tests again
 """
 import os
@@ -14,7 +15,8 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BIN = os.path.join(ROOT, "build", os.environ.get("TELEOP_PRESET", "release"), "bin")
 TABLES = [("config_reference.md", "docs/configuration.md"),
           ("telemetry_reference.md", "docs/telemetry.md"),
-          ("fault_table.md", "docs/faults.md")]
+          ("fault_table.md", "docs/faults.md"),
+          ("fault_matrix.md", "docs/fault-matrix.md")]
 
 
 def replace_table(doc_text, fresh):

@@ -64,7 +64,7 @@ add_test(NAME teleop_install
 set_tests_properties(teleop_install PROPERTIES TIMEOUT 300)
 # The real drivers over their real protocols: codecs, a pty and UDP loopback against rig-sim.
 teleop_test(teleop_hw_drivers_tests SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/hw/drivers/*.cpp
-  LIBS teleop_hw_dynamixel teleop_hw_ati teleop_rig_sim)
+  LIBS teleop_hw_dynamixel teleop_hw_ati teleop_hw_rig_sim)
 # The e2e runs through the real drivers need rig-sim.
 if(TARGET teleop_e2e_tests AND TARGET rig-sim)
   add_dependencies(teleop_e2e_tests rig-sim teleop-calibrate)
@@ -111,4 +111,23 @@ teleop_test(teleop_servo_id_tests SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/servo_id/*
   ${CMAKE_CURRENT_SOURCE_DIR}/e2e/run_teleopd.cpp LIBS teleop_servo_id teleop_app)
 if(TARGET teleop_servo_id_tests)
   add_dependencies(teleop_servo_id_tests teleop-servo-id rig-sim)
+endif()
+# The fault matrix (docs/fault-matrix.md): one test per row, teleopd through the real drivers
+# against rig-sim, each checked on rig-sim's wire record of what the motors received. A row runs
+# a few seconds on its own rig (pty, free UDP port), so the rows run in parallel (label
+# fault_matrix). Each writes its outcome to bin/fault_matrix/; fault_matrix_doc, after them (a
+# fixture), holds the document's table equal to the table those outcomes make.
+teleop_test(teleop_fault_matrix_tests SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fault_matrix/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/e2e/run_teleopd.cpp LIBS teleop_app
+  PROPERTIES LABELS fault_matrix FIXTURES_SETUP fault_matrix TIMEOUT 120)
+if(TARGET teleop_fault_matrix_tests)
+  target_include_directories(teleop_fault_matrix_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/e2e)
+  add_dependencies(teleop_fault_matrix_tests teleopd rig-sim)
+  add_test(NAME fault_matrix_doc
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fault_matrix/fault_matrix_table.py
+            --results ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/fault_matrix
+            --doc ${TELEOP_SOURCE_DIR}/docs/fault-matrix.md
+            --fresh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/fault_matrix.md)
+  set_tests_properties(fault_matrix_doc PROPERTIES FIXTURES_REQUIRED fault_matrix
+    LABELS fault_matrix)
 endif()

@@ -1,0 +1,30 @@
+#pragma once
+// The fault matrix's test fixture: a fresh folder per row, removed afterwards.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "matrix_row.hpp"
+
+namespace teleop::e2e {
+
+class FaultMatrix : public ::testing::Test {
+ protected:
+  void SetUp() override { dir_ = make_temp_dir(); }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  RowOutcome run(const MatrixRow& row, const RowRun& how) { return run_row(row, how, dir_); }
+
+  std::string dir_;
+};
+
+/// For rows whose fault is not a motor read: the shared machine's late replies and held-off bus
+/// thread are counted, not faulted (as test/e2e/test_rig_sim.cpp explains), so only the
+/// injected fault can end the run.
+inline const std::vector<std::string> kTolerateSharedMachine{
+    "--set", "hardware.motors.reply_margin_s=0.5", "--set",
+    "safety.max_consecutive_hw_errors=1000000"};
+
+}  // namespace teleop::e2e
