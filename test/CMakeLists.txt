@@ -66,7 +66,7 @@ add_test(NAME teleop_install
 set_tests_properties(teleop_install PROPERTIES TIMEOUT 300)
 # The real drivers over their real protocols: codecs, a pty and UDP loopback against rig-sim.
 teleop_test(teleop_hw_drivers_tests SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/hw/drivers/*.cpp
-  LIBS teleop_hw_dynamixel teleop_hw_ati teleop_rig_sim)
+  LIBS teleop_hw_dynamixel teleop_hw_ati teleop_hw_rig_sim)
 # The e2e runs through the real drivers need rig-sim.
 if(TARGET teleop_e2e_tests AND TARGET rig-sim)
   add_dependencies(teleop_e2e_tests rig-sim teleop-calibrate)
@@ -118,7 +118,7 @@ add_subdirectory(soak)
 # The cross-thread seams with the real classes (the loop ↔ the DYNAMIXEL bus thread, the DDS
 # threads, the log writer, the command callers): ordinary tests here, the TSan run's point below.
 teleop_test(teleop_seam_tests SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/seams/*.cpp
-  LIBS teleop_app teleop_rig_sim teleop_dds_msgs CycloneDDS::ddsc)
+  LIBS teleop_app teleop_hw_rig_sim teleop_dds_msgs CycloneDDS::ddsc)
 
 # ASan + UBSan and TSan, started by this ctest (CI's one command), each a sanitized copy of the
 # project built for the targets it runs: docs/development.md, Sanitizers, says what each covers,
@@ -157,4 +157,23 @@ if(sanitizer_runs AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
     TESTS "\\." TIMEOUT 900 WRAPPER ${aslr}
     ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1 second_deadlock_stack=1 suppressions=${CMAKE_CURRENT_SOURCE_DIR}/seams/tsan.supp")
   endif()
+
+# The fault matrix (docs/fault-matrix.md): one test per row, teleopd through the real drivers
+# against rig-sim, each checked on rig-sim's wire record of what the motors received. A row runs
+# a few seconds on its own rig (pty, free UDP port), so the rows run in parallel (label
+# fault_matrix). Each writes its outcome to bin/fault_matrix/; fault_matrix_doc, after them (a
+# fixture), holds the document's table equal to the table those outcomes make.
+teleop_test(teleop_fault_matrix_tests SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fault_matrix/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/e2e/run_teleopd.cpp LIBS teleop_app
+  PROPERTIES LABELS fault_matrix FIXTURES_SETUP fault_matrix TIMEOUT 120)
+if(TARGET teleop_fault_matrix_tests)
+  target_include_directories(teleop_fault_matrix_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/e2e)
+  add_dependencies(teleop_fault_matrix_tests teleopd rig-sim)
+  add_test(NAME fault_matrix_doc
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fault_matrix/fault_matrix_table.py
+            --results ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/fault_matrix
+            --doc ${TELEOP_SOURCE_DIR}/docs/fault-matrix.md
+            --fresh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/fault_matrix.md)
+  set_tests_properties(fault_matrix_doc PROPERTIES FIXTURES_REQUIRED fault_matrix
+    LABELS fault_matrix)
 endif()
