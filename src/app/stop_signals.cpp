@@ -24,10 +24,15 @@ constexpr std::array kProgramErrorSignals{SIGSEGV, SIGBUS, SIGFPE, SIGILL,
                                           SIGTRAP, SIGSYS, SIGABRT};
 constexpr std::array kIgnoredSignals{SIGPIPE, SIGXFSZ};
 
+// A second stop signal arrives while the stop sequence runs (an operator pressing Ctrl-C again):
+// ending the process then would leave the motors holding with torque on, so the sequence goes on
+// (it is bounded: the log's stop budget). Only a third ends the process at once.
+constexpr int kSignalsToExitAtOnce = 3;
+
 void count_stop(int signo) noexcept {
   int none = 0;
   g_first_signal.compare_exchange_strong(none, signo);
-  if (g_stop_signals.fetch_add(1) > 0) _exit(128 + signo);
+  if (g_stop_signals.fetch_add(1) + 1 >= kSignalsToExitAtOnce) _exit(128 + signo);
 }
 
 extern "C" void on_stop_signal(int signo) {
