@@ -68,7 +68,7 @@ class FullStep {
     return std::chrono::duration<double, std::micro>(end - start).count();
   }
 
-  [[nodiscard]] bool ran() const { return out_.status == core::ControllerStatus::kOk; }
+  [[nodiscard]] bool ran() const { return out_.status == core::Progress::kOk; }
 
  private:
   static core::ControllerParams params() {

@@ -73,7 +73,7 @@ endif()
 # and teleopd and teleopctl as processes against a peer in the test.
 teleop_test(teleop_dds_tests SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/dds/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/e2e/run_teleopd.cpp
-  LIBS teleop_dds teleop_dds_msgs CycloneDDS::ddsc)
+  LIBS teleop_dds teleop_dds_client teleop_dds_msgs CycloneDDS::ddsc)
 if(TARGET teleop_dds_tests)
   add_dependencies(teleop_dds_tests teleopd teleopctl)
   if(TARGET rig-sim)

@@ -19,14 +19,6 @@ std::vector<std::string> state_names() {
   return names;
 }
 
-std::vector<std::string> fault_names() {
-  std::vector<std::string> names;
-  for (std::size_t k = 0; k < kFaultKindCount; ++k) {
-    names.emplace_back(to_string(static_cast<FaultKind>(k)));
-  }
-  return names;
-}
-
 void add_master_counts(const io::dds::DdsMasterSource& master, io::dds::KeyValues& kv) {
   const io::dds::MasterInputCounts c = master.counts();
   std::uint64_t rejected = 0;
@@ -70,7 +62,6 @@ DdsNode::DdsNode(const LoadedConfig& config, const core::KinematicModel& model,
   t.loop_rate_hz = config.config.loop.rate_hz;
   t.model = model;
   t.state_names = state_names();
-  t.fault_names = fault_names();
   t.overruns = overruns;
   const auto* dds_master = dynamic_cast<const io::dds::DdsMasterSource*>(master);
   t.extra = [this, dds_master](io::dds::KeyValues& kv) {

@@ -36,7 +36,7 @@ std::string bits_text(std::span<const hw::NamedBit> names, std::uint32_t bits, i
 // What a failed F/T read or motor write means.
 std::string call_cause(const FaultRecord& f) {
   const auto result = static_cast<hw::HwResult>(f.detail);
-  const bool ft = f.kind == FaultKind::kFtRead;
+  const bool ft = f.kind == core::Fault::kFtRead;
   switch (result) {
     case hw::HwResult::kTimeout:
       return ft ? "no record" : "no answer";
@@ -61,16 +61,16 @@ std::string read_cause(const FaultRecord& f) {
 
 std::string cause(const FaultRecord& f) {
   switch (f.kind) {
-    case FaultKind::kMotorAlert:
+    case core::Fault::kMotorAlert:
       return "hardware error " + bits_text(hw::kMotorErrorBits, f.bits, 2) + ", torque off";
-    case FaultKind::kFtStatus:
+    case core::Fault::kFtStatus:
       return "status word " + bits_text(hw::kFtStatusBits, f.bits, 8);
-    case FaultKind::kMotorRead:
+    case core::Fault::kMotorRead:
       return read_cause(f);
-    case FaultKind::kMotorWrite:
-    case FaultKind::kFtRead:
+    case core::Fault::kMotorWrite:
+    case core::Fault::kFtRead:
       return call_cause(f);
-    case FaultKind::kIkFailed:
+    case core::Fault::kIkFailed:
       return to_string(static_cast<core::IkStatus>(f.detail));
     default:
       return "";
@@ -85,7 +85,7 @@ std::string describe(const FaultRecord& f) {
   std::string why = cause(f);
   if (f.count > 1) {
     why += ", " + std::to_string(f.count) +
-           (f.kind == FaultKind::kMotorWrite ? " failed writes" : " failed reads") + " in a row";
+           (f.kind == core::Fault::kMotorWrite ? " failed writes" : " failed reads") + " in a row";
   }
   if (!motor.empty() || !why.empty()) text += ": " + motor + why;
   char when[128];

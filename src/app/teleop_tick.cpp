@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <optional>
 
 #include <teleop/app/teleop_tick.hpp>
 
@@ -8,49 +9,8 @@ namespace teleop::app {
 
 namespace {
 
-// The fault a controller status latches, if any.
-bool fault_of(core::ControllerStatus status, FaultKind& kind) noexcept {
-  using core::ControllerStatus;
-  switch (status) {
-    case ControllerStatus::kIkFailed:
-      kind = FaultKind::kIkFailed;
-      return true;
-    case ControllerStatus::kStepTooLarge:
-      kind = FaultKind::kStepTooLarge;
-      return true;
-    case ControllerStatus::kInvalidInput:
-      kind = FaultKind::kInvalidInput;
-      return true;
-    case ControllerStatus::kForceLimit:
-      kind = FaultKind::kForceLimit;
-      return true;
-    case ControllerStatus::kOscillation:
-      kind = FaultKind::kOscillation;
-      return true;
-    case ControllerStatus::kJointPositionLimit:
-      kind = FaultKind::kJointPositionLimit;
-      return true;
-    case ControllerStatus::kJointVelocityLimit:
-      kind = FaultKind::kJointVelocityLimit;
-      return true;
-    case ControllerStatus::kInvalidGoal:
-      kind = FaultKind::kInvalidGoal;
-      return true;
-    case ControllerStatus::kOk:
-    case ControllerStatus::kHolding:
-    case ControllerStatus::kHoming:
-    case ControllerStatus::kHomed:
-    case ControllerStatus::kJogging:
-    case ControllerStatus::kJogged:
-    case ControllerStatus::kNoGoal:
-    case ControllerStatus::kMasterStale:
-      return false;
-  }
-  return false;
-}
-
 // A fault whose condition began this tick.
-FaultRecord fault_now(FaultKind kind, std::uint64_t tick, double time_s,
+FaultRecord fault_now(core::Fault kind, std::uint64_t tick, double time_s,
                       hw::HwResult result = hw::HwResult::kOk) noexcept {
   FaultRecord f;
   f.kind = kind;
@@ -122,7 +82,7 @@ void TeleopTick::latch(const FaultRecord& fault) noexcept {
   ++fault_count_;
 }
 
-void TeleopTick::count(hw::HwResult result, ErrorCounter& counter, FaultKind kind,
+void TeleopTick::count(hw::HwResult result, ErrorCounter& counter, core::Fault kind,
                        std::uint64_t tick, double time_s) noexcept {
   if (result == hw::HwResult::kOk) {
     counter.consecutive = 0;
@@ -138,7 +98,7 @@ void TeleopTick::count(hw::HwResult result, ErrorCounter& counter, FaultKind kin
     f.since_tick = counter.since_tick;
     f.since_s = counter.since_s;
     f.count = static_cast<std::uint32_t>(counter.consecutive);
-    if (kind == FaultKind::kMotorRead) name_failed_motor(f);
+    if (kind == core::Fault::kMotorRead) name_failed_motor(f);
     latch(f);
   }
 }
@@ -165,8 +125,8 @@ void TeleopTick::name_alarmed_motor(FaultRecord& f) const noexcept {
   }
 }
 
-void TeleopTick::count_read(hw::HwResult result, ErrorCounter& counter, FaultKind kind,
-                            FaultKind device_fault, std::uint64_t tick, double time_s) noexcept {
+void TeleopTick::count_read(hw::HwResult result, ErrorCounter& counter, core::Fault kind,
+                            core::Fault device_fault, std::uint64_t tick, double time_s) noexcept {
   if (result != hw::HwResult::kDeviceError) {
     count(result, counter, kind, tick, time_s);
     return;
@@ -176,7 +136,7 @@ void TeleopTick::count_read(hw::HwResult result, ErrorCounter& counter, FaultKin
   // makes its data untrustworthy: nothing to wait for, it latches at once.
   counter.consecutive = 0;
   FaultRecord f = fault_now(device_fault, tick, time_s, result);
-  if (device_fault == FaultKind::kMotorAlert) {
+  if (device_fault == core::Fault::kMotorAlert) {
     name_alarmed_motor(f);
   } else {
     f.bits = ft_reading_.status;
@@ -310,13 +270,12 @@ void TeleopTick::react(core::ControllerStatus status, std::uint64_t tick, double
   if (s != State::kReady && s != State::kHoming && s != State::kJogging && s != State::kFollowing) {
     return;
   }
-  FaultKind kind{};
-  if (fault_of(status, kind)) {
-    FaultRecord f = fault_now(kind, tick, time_s);
-    if (kind == FaultKind::kIkFailed) f.detail = static_cast<std::uint8_t>(output_.ik_status);
+  if (const std::optional<core::Fault> fault = status.fault()) {
+    FaultRecord f = fault_now(*fault, tick, time_s);
+    if (*fault == core::Fault::kIkFailed) f.detail = static_cast<std::uint8_t>(output_.ik_status);
     latch(f);
-  } else if ((status == core::ControllerStatus::kHomed && s == State::kHoming) ||
-             (status == core::ControllerStatus::kJogged && s == State::kJogging)) {
+  } else if ((status == core::Progress::kHomed && s == State::kHoming) ||
+             (status == core::Progress::kJogged && s == State::kJogging)) {
     // Following (or ready) takes over next tick, from this tick's goal: the home pose, or ready
     // holds where the jog arrived.
     machine_.handle(Event::kArrived);
@@ -331,10 +290,10 @@ TickAction TeleopTick::on_tick(std::uint64_t tick, double time_s) noexcept {
   hw::HwResult ft_read = hw::HwResult::kNotActive;
   if (!released_) {  // released: not read, and not counted as failed either
     motor_read = hardware_.motors->read(motor_state_);
-    count_read(motor_read, motor_read_, FaultKind::kMotorRead, FaultKind::kMotorAlert, tick,
+    count_read(motor_read, motor_read_, core::Fault::kMotorRead, core::Fault::kMotorAlert, tick,
                time_s);
     ft_read = hardware_.ft->read(ft_reading_);
-    count_read(ft_read, ft_read_, FaultKind::kFtRead, FaultKind::kFtStatus, tick, time_s);
+    count_read(ft_read, ft_read_, core::Fault::kFtRead, core::Fault::kFtStatus, tick, time_s);
   }
   // Only a good, finite reading is a measurement to hold or to move from; a non-finite one
   // still reaches the controller, which refuses it (invalid_input).
@@ -369,11 +328,11 @@ TickAction TeleopTick::on_tick(std::uint64_t tick, double time_s) noexcept {
   // The controller's output is a complete command: outside following and homing (and on any
   // refused step) it is the held goal. Before the first good read there is none to send (nor
   // after a release, until the next good read); while released nothing is written.
-  if (status != core::ControllerStatus::kNoGoal && !released_) {
+  if (status != core::Progress::kNoGoal && !released_) {
     command_.goal_position_rad = output_.motor_goal_rad;
     command_.profile_velocity_rad_s = output_.profile_velocity_rad_s;
     command_.profile_acceleration_rad_s2 = output_.profile_acceleration_rad_s2;
-    count(hardware_.motors->write(command_), motor_write_, FaultKind::kMotorWrite, tick, time_s);
+    count(hardware_.motors->write(command_), motor_write_, core::Fault::kMotorWrite, tick, time_s);
   }
 
   for (hw::SimulatedDevice* device : hardware_.simulated) device->step(options_.period_s);
@@ -398,8 +357,7 @@ io::TickHealth TeleopTick::health() const noexcept {
   io::TickHealth h;
   h.fault_count = static_cast<std::uint32_t>(fault_count_);
   if (fault_count_ > 0) {
-    h.last_fault =
-        static_cast<std::uint8_t>(faults_[std::min(fault_count_, kMaxFaultRecords) - 1].kind);
+    h.last_fault = faults_[std::min(fault_count_, kMaxFaultRecords) - 1].kind;
   }
   h.motor_read_errors = motor_read_.total;
   h.motor_write_errors = motor_write_.total;
@@ -413,7 +371,7 @@ void TeleopTick::fill_sample(std::uint64_t tick, double time_s) noexcept {
   sample_.tick = tick;
   sample_.time_s = time_s;
   sample_.state = static_cast<std::uint8_t>(machine_.state());
-  sample_.controller_status = static_cast<std::uint8_t>(output_.status);
+  sample_.controller_status = output_.status.code();
   sample_.ik_status = static_cast<std::uint8_t>(output_.ik_status);
   sample_.reference_m = output_.reference_m;
   sample_.q_target_rad = output_.q_target_rad;

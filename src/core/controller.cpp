@@ -216,18 +216,18 @@ ControllerStatus Controller::update(const ControllerInput& input,
     output.q_target_rad.setConstant(std::numeric_limits<double>::quiet_NaN());
     output.q_reference_rad = output.q_target_rad;
     output.motor_goal_rad.setConstant(std::numeric_limits<double>::quiet_NaN());
-    return finish(ControllerStatus::kNoGoal, output);
+    return finish(Progress::kNoGoal, output);
   }
   if (!input.motor_position_rad.allFinite() || !std::isfinite(input.time_s)) {
-    return finish(ControllerStatus::kInvalidInput, output);
+    return finish(Fault::kInvalidInput, output);
   }
 
   JointVector q = q_goal_;
-  ControllerStatus status = ControllerStatus::kOk;
+  ControllerStatus status = Progress::kOk;
   switch (mode_) {
     case ControllerMode::kHold:
       q = q_hold_;
-      status = ControllerStatus::kHolding;
+      status = Progress::kHolding;
       break;
     case ControllerMode::kHome:
     case ControllerMode::kJog:
@@ -235,7 +235,7 @@ ControllerStatus Controller::update(const ControllerInput& input,
       break;
     case ControllerMode::kFollow:
       status = follow_step(input, output, q);
-      if (status != ControllerStatus::kOk) return finish(status, output);
+      if (status != Progress::kOk) return finish(status, output);
       break;
   }
   if (mode_ != ControllerMode::kFollow) {
@@ -253,8 +253,8 @@ ControllerStatus Controller::send(const JointVector& q, ControllerStatus status,
   JointVector capped = q;
   if (mode_ != ControllerMode::kHold && cap_speed(q_goal_, capped)) {
     output.reduced_speed |= kReducedSpeedLimited;
-    if (status == ControllerStatus::kHomed) status = ControllerStatus::kHoming;
-    if (status == ControllerStatus::kJogged) status = ControllerStatus::kJogging;
+    if (status == Progress::kHomed) status = Progress::kHoming;
+    if (status == Progress::kJogged) status = Progress::kJogging;
   }
   return guard(capped, status, input, output);
 }
@@ -265,17 +265,16 @@ ControllerStatus Controller::guard(const JointVector& q, ControllerStatus status
   // The guard on every goal, whatever the mode.
   if ((q - q_goal_).cwiseAbs().maxCoeff() > params_.max_joint_step_rad) {
     output.q_target_rad = q;  // logged for diagnosis; the motors still get the last goal
-    return finish(ControllerStatus::kStepTooLarge, output);
+    return finish(Fault::kStepTooLarge, output);
   }
   // A goal at the captured joints is the captured γ itself, not its round trip through the
   // transmission: a hold sends the measured position bit for bit.
   const JointVector goal = q == q_hold_ ? goal_hold_ : transmission_.motor_from_joint(q);
   // A hold is always allowed (it is where the arm is); a moving goal must be within the URDF.
   if (mode_ != ControllerMode::kHold) {
-    const SafetyCause cause = safety_.check_goal(q, goal);
-    if (cause != SafetyCause::kNone) {
+    if (const std::optional<Fault> fault = safety_.check_goal(q, goal)) {
       output.q_target_rad = q;
-      return finish(status_of(cause), output);
+      return finish(*fault, output);
     }
   }
   q_goal_ = q;

@@ -103,9 +103,9 @@ ControllerStatus Controller::move_step(JointVector& q) noexcept {
   const bool arrived = move_.update(move_output_) == JointMoveResult::kFinished;
   q = move_output_.position_rad;
   if (mode_ == ControllerMode::kJog) {
-    return arrived ? ControllerStatus::kJogged : ControllerStatus::kJogging;
+    return arrived ? Progress::kJogged : Progress::kJogging;
   }
-  return arrived ? ControllerStatus::kHomed : ControllerStatus::kHoming;
+  return arrived ? Progress::kHomed : Progress::kHoming;
 }
 
 // In the mode, the step from `from` to q is shortened, on its own line, until no joint moves more

@@ -12,7 +12,7 @@ ControllerStatus Controller::follow_step(const ControllerInput& input, Controlle
   // A stale master disengages the mapping, so a fresh sample re-anchors instead of jumping.
   const bool stale = safety_.master_stale(input.time_s, input.master.stamp_s, input.master.valid);
   if (params_.master_space == MasterSpace::kJoint) {
-    if (stale) return ControllerStatus::kMasterStale;
+    if (stale) return Progress::kMasterStale;
     if (!input.master.enabled || input.master.clutch) {
       // Disabled or clutched, the driven joint holds its reference (the law still tracks it);
       // engaged again, the drive re-anchors there, as the mapping does: no jump.
@@ -22,7 +22,7 @@ ControllerStatus Controller::follow_step(const ControllerInput& input, Controlle
       output.base_T_tool_target = ik_.kinematics().base_T_tool(q);
       output.base_T_tool_actuated = output.base_T_tool_target;
       adapt(input, output, q);
-      return ControllerStatus::kOk;
+      return Progress::kOk;
     }
     if (!joint_engaged_) {
       const int j = params_.master_joint;
@@ -32,7 +32,7 @@ ControllerStatus Controller::follow_step(const ControllerInput& input, Controlle
     }
     joint_space_target(input, output, q);
     const ControllerStatus status = limited(q, output);
-    if (status == ControllerStatus::kOk) adapt(input, output, q);
+    if (status == Progress::kOk) adapt(input, output, q);
     return status;
   }
   MappingOutput mapped;
@@ -42,7 +42,7 @@ ControllerStatus Controller::follow_step(const ControllerInput& input, Controlle
   output.mapping_flags = mapped.flags;
   output.reference_m =
       params_.tracking_axis.dot(mapped.base_T_target.translation() - contact_zero_);
-  if (stale) return ControllerStatus::kMasterStale;
+  if (stale) return Progress::kMasterStale;
   return actuate(input, output, q);
 }
 
@@ -78,16 +78,17 @@ ControllerStatus Controller::actuate(const ControllerInput& input, ControllerOut
   output.base_T_tool_actuated = x_a;
   actuated_last_ = x_a;
 
-  const SafetyCause cause = safety_.check_wrench(base_w.head<3>(), imp.displacement.head<3>());
-  if (cause != SafetyCause::kNone) return status_of(cause);
+  const std::optional<Fault> fault =
+      safety_.check_wrench(base_w.head<3>(), imp.displacement.head<3>());
+  if (fault) return *fault;
 
   // Seed with the last reference, not the measurement (the measured joints lag by the cable's
   // play, and seeding with them would let backlash pick the IK branch) nor the adaptive law's
   // command (which carries its correction for that play).
   output.ik_status = ik_.solve(x_a, q_reference_, q);
-  if (output.ik_status != IkStatus::kOk) return ControllerStatus::kIkFailed;
+  if (output.ik_status != IkStatus::kOk) return Fault::kIkFailed;
   const ControllerStatus status = limited(q, output);
-  if (status == ControllerStatus::kOk) adapt(input, output, q);
+  if (status == Progress::kOk) adapt(input, output, q);
   return status;
 }
 
@@ -135,12 +136,12 @@ ControllerStatus Controller::limited(JointVector& q, ControllerOutput& output) c
       break;
     case StepLimit::kTooFar:
       output.q_target_rad = q;  // logged for diagnosis; the motors still get the last goal
-      return ControllerStatus::kStepTooLarge;
+      return Fault::kStepTooLarge;
   }
   // The reduced speed holds the reference path to its caps as well, so that it never runs ahead
   // of the goals the caps let through (lifting the mode then has nothing to catch up on).
   if (cap_speed(q_reference_, q)) output.reduced_speed |= kReducedSpeedLimited;
-  return ControllerStatus::kOk;
+  return Progress::kOk;
 }
 
 void Controller::adapt(const ControllerInput& input, ControllerOutput& output,

@@ -2,42 +2,33 @@
 
 namespace teleop::core {
 
-const char* to_string(ControllerStatus status) noexcept {
-  switch (status) {
-    case ControllerStatus::kOk:
+const char* to_string(Progress progress) noexcept {
+  switch (progress) {
+    case Progress::kOk:
       return "ok";
-    case ControllerStatus::kHolding:
+    case Progress::kHolding:
       return "holding";
-    case ControllerStatus::kIkFailed:
-      return "ik_failed";
-    case ControllerStatus::kStepTooLarge:
-      return "step_too_large";
-    case ControllerStatus::kInvalidInput:
-      return "invalid_input";
-    case ControllerStatus::kHoming:
+    case Progress::kHoming:
       return "homing";
-    case ControllerStatus::kHomed:
+    case Progress::kHomed:
       return "homed";
-    case ControllerStatus::kNoGoal:
+    case Progress::kNoGoal:
       return "no_goal";
-    case ControllerStatus::kMasterStale:
+    case Progress::kMasterStale:
       return "master_stale";
-    case ControllerStatus::kForceLimit:
-      return to_string(SafetyCause::kForceLimit);
-    case ControllerStatus::kOscillation:
-      return to_string(SafetyCause::kOscillation);
-    case ControllerStatus::kJointPositionLimit:
-      return to_string(SafetyCause::kJointPositionLimit);
-    case ControllerStatus::kJointVelocityLimit:
-      return to_string(SafetyCause::kJointVelocityLimit);
-    case ControllerStatus::kJogging:
+    case Progress::kJogging:
       return "jogging";
-    case ControllerStatus::kJogged:
+    case Progress::kJogged:
       return "jogged";
-    case ControllerStatus::kInvalidGoal:
-      return to_string(SafetyCause::kInvalidGoal);
+    case Progress::kRefused:
+      return "refused";
   }
   return "unknown";
+}
+
+const char* to_string(ControllerStatus status) noexcept {
+  const std::optional<Fault> fault = status.fault();
+  return fault ? to_string(*fault) : to_string(status.progress());
 }
 
 }  // namespace teleop::core

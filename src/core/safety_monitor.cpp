@@ -5,24 +5,6 @@
 
 namespace teleop::core {
 
-const char* to_string(SafetyCause cause) noexcept {
-  switch (cause) {
-    case SafetyCause::kNone:
-      return "none";
-    case SafetyCause::kForceLimit:
-      return "force_limit";
-    case SafetyCause::kOscillation:
-      return "oscillation";
-    case SafetyCause::kJointPositionLimit:
-      return "joint_position_limit";
-    case SafetyCause::kJointVelocityLimit:
-      return "joint_velocity_limit";
-    case SafetyCause::kInvalidGoal:
-      return "invalid_goal";
-  }
-  return "unknown";
-}
-
 JointVector velocity_guard_steps(const SafetyParams& params,
                                  const std::array<JointLimits, kJointCount>& limits,
                                  double dt_s) noexcept {
@@ -63,8 +45,8 @@ bool SafetyMonitor::master_stale(double time_s, double stamp_s, bool valid) cons
   return !valid || !(time_s - stamp_s <= params_.master_timeout_s);
 }
 
-SafetyCause SafetyMonitor::check_wrench(const Eigen::Vector3d& force_N,
-                                        const Eigen::Vector3d& displacement_m) noexcept {
+std::optional<Fault> SafetyMonitor::check_wrench(const Eigen::Vector3d& force_N,
+                                                 const Eigen::Vector3d& displacement_m) noexcept {
   if (params_.oscillation_enabled) {
     // Every detector sees every tick, so none misses the start of an oscillation.
     bool oscillating = false;
@@ -72,24 +54,25 @@ SafetyCause SafetyMonitor::check_wrench(const Eigen::Vector3d& force_N,
       oscillating |= oscillation_[static_cast<std::size_t>(i)].update(displacement_m[i]);
       oscillating |= oscillation_[static_cast<std::size_t>(i) + 3].update(force_N[i]);
     }
-    if (oscillating) return SafetyCause::kOscillation;
+    if (oscillating) return Fault::kOscillation;
   }
   // NaN counts as over the limit: a force that cannot be read cannot be trusted.
   over_force_ = force_N.norm() <= params_.force_limit_N ? 0 : over_force_ + 1;
-  return over_force_ >= params_.force_limit_ticks ? SafetyCause::kForceLimit : SafetyCause::kNone;
+  if (over_force_ >= params_.force_limit_ticks) return Fault::kForceLimit;
+  return std::nullopt;
 }
 
-SafetyCause SafetyMonitor::check_goal(const JointVector& q_rad,
-                                      const JointVector& motor_goal_rad) noexcept {
-  if (!q_rad.allFinite() || !motor_goal_rad.allFinite()) return SafetyCause::kInvalidGoal;
+std::optional<Fault> SafetyMonitor::check_goal(const JointVector& q_rad,
+                                               const JointVector& motor_goal_rad) noexcept {
+  if (!q_rad.allFinite() || !motor_goal_rad.allFinite()) return Fault::kInvalidGoal;
   if ((q_rad.array() < lower_.array()).any() || (q_rad.array() > upper_.array()).any()) {
-    return SafetyCause::kJointPositionLimit;
+    return Fault::kJointPositionLimit;
   }
   if (((q_rad - q_last_).cwiseAbs().array() > max_step_.array()).any()) {
-    return SafetyCause::kJointVelocityLimit;
+    return Fault::kJointVelocityLimit;
   }
   q_last_ = q_rad;
-  return SafetyCause::kNone;
+  return std::nullopt;
 }
 
 }  // namespace teleop::core

@@ -1,3 +1,9 @@
-# io: telemetry log writer, the UDP master input (udp/) and later the DDS topics.
+# io: telemetry log writer, the UDP master input (udp/), the replay CSV, the shipped files and
+# the DDS topics (dds/).
 teleop_library(teleop_io SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/udp/*.cpp
   PUBLIC teleop_core Threads::Threads)
+target_compile_definitions(teleop_io PRIVATE
+  # shipped_config(): the config folder beside the installed binary
+  # (bin/../share/teleop/config), else the source tree's.
+  TELEOP_CONFIG_INSTALL_SUBDIR="${TELEOP_INSTALL_DATADIR}/config"
+  TELEOP_SOURCE_CONFIG_DIR="${TELEOP_SOURCE_DIR}/config")

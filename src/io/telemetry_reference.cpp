@@ -1,6 +1,8 @@
 #include <cstddef>
 #include <stdexcept>
+#include <string_view>
 
+#include <teleop/core/controller_status.hpp>
 #include <teleop/io/telemetry_columns.hpp>
 #include <teleop/io/telemetry_reference.hpp>
 
@@ -24,6 +26,23 @@ std::string column_names(const std::vector<std::string>& names) {
   return out;
 }
 
+// The progress codes from core's own names, so a new value is documented with it.
+const char* controller_status_meaning() {
+  static const std::string text = [] {
+    std::string t = "the controller step's result: its progress (";
+    for (int p = 0; p < static_cast<int>(core::Progress::kRefused); ++p) {
+      const char* name = core::to_string(static_cast<core::Progress>(p));
+      if (std::string_view(name) == "unknown") continue;  // a fault's code
+      if (p > 0) t += ", ";
+      t += std::to_string(p);
+      t += ' ';
+      t += name;
+    }
+    return t + ") or, for a refused step, its fault's code ([faults](faults.md#the-faults))";
+  }();
+  return text.c_str();
+}
+
 std::vector<std::string> telemetry_column_names() {
   std::vector<std::string> names;
   visit_telemetry_columns(TelemetrySample{},
@@ -40,7 +59,7 @@ const std::vector<TelemetryColumnGroup>& telemetry_column_groups() {
       {"state", 1, "–",
        "the daemon state's enum value (0 init, 1 ready, 2 following, 3 fault, 4 stopping, "
        "5 homing, 6 jogging)"},
-      {"controller_status", 1, "–", "the controller step's result (enum value)"},
+      {"controller_status", 1, "–", controller_status_meaning()},
       {"ik_status", 1, "–", "the IK's result (enum value)"},
       {"reference_m", 1, "m", "reference signal value"},
       {"q_target_1", 6, "rad",

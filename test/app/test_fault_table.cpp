@@ -1,9 +1,11 @@
 // The fault table is the documentation's: docs/faults.md's table is fault_table_markdown()'s
-// output, every kind is in it once, and a fault's text names what the operator must know.
+// output, every fault of core's list is in it once, and a fault's text names what the operator
+// must know.
 
 #include <fstream>
-#include <set>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -42,22 +44,26 @@ TEST(FaultTable, TheDocumentedTableIsTheGeneratedOne) {
                     << fresh;
 }
 
-TEST(FaultTable, EveryKindIsNamedOnceInEnumOrder) {
-  std::set<std::string> names;
-  ASSERT_EQ(fault_table().size(), kFaultKindCount);
-  for (std::size_t i = 0; i < kFaultKindCount; ++i) {
-    const FaultInfo& f = fault_table()[i];
-    EXPECT_EQ(static_cast<std::size_t>(f.kind), i);
-    EXPECT_TRUE(names.insert(f.name).second) << f.name;
-    EXPECT_STREQ(to_string(f.kind), f.name);
-    EXPECT_NE(std::string(f.operator_does), "");
+// One row per fault of core's list, in its order, each naming the fault as the list does.
+TEST(FaultTable, TheGeneratedTableHasARowForEveryFault) {
+  std::istringstream table(fault_table_markdown());
+  std::vector<std::string> rows;
+  for (std::string line; std::getline(table, line);) rows.push_back(line);
+  ASSERT_EQ(rows.size(), core::kFaultCount + 2);  // the header and its rule
+  for (std::size_t i = 0; i < core::kFaultCount; ++i) {
+    const auto fault = static_cast<core::Fault>(i);
+    EXPECT_EQ(rows[i + 2].rfind(std::string("| `") + to_string(fault) + "` |", 0), 0U)
+        << rows[i + 2];
+    const std::uint8_t code = core::info(fault).status_code;
+    std::string last = " ";  // appended: GCC 12 warns falsely on " " + std::to_string(n)
+    last.append(code == core::kNoStatusCode ? "–" : std::to_string(code)).append(" |");
+    EXPECT_TRUE(rows[i + 2].ends_with(last)) << rows[i + 2];
   }
-  EXPECT_STREQ(to_string(static_cast<FaultKind>(kFaultKindCount)), "unknown");
 }
 
 TEST(FaultText, AMotorAlertNamesTheMotorTheDecodedBitsAndSinceWhen) {
   FaultRecord f;
-  f.kind = FaultKind::kMotorAlert;
+  f.kind = core::Fault::kMotorAlert;
   f.joint = 1;
   f.motor_id = 2;
   f.bits = 0x20 | 0x04;
@@ -76,7 +82,7 @@ TEST(FaultText, AMotorAlertNamesTheMotorTheDecodedBitsAndSinceWhen) {
 
 TEST(FaultText, TheFtStatusWordIsDecoded) {
   FaultRecord f;
-  f.kind = FaultKind::kFtStatus;
+  f.kind = core::Fault::kFtStatus;
   f.bits = 0x80020000U;
   f.tick = f.since_tick = 7;
   f.time_s = f.since_s = 0.007;
@@ -87,7 +93,7 @@ TEST(FaultText, TheFtStatusWordIsDecoded) {
 
 TEST(FaultText, ASilentBoxAndAControllerFaultReadAsTheyHappened) {
   FaultRecord f;
-  f.kind = FaultKind::kFtRead;
+  f.kind = core::Fault::kFtRead;
   f.detail = static_cast<std::uint8_t>(hw::HwResult::kTimeout);
   f.count = 10;
   f.since_tick = 100;
@@ -98,7 +104,7 @@ TEST(FaultText, ASilentBoxAndAControllerFaultReadAsTheyHappened) {
             "ft_read: no record, 10 failed reads in a row; since tick 100 (t = 0.1 s), latched at "
             "tick 109 (t = 0.109 s)");
   FaultRecord force;
-  force.kind = FaultKind::kForceLimit;
+  force.kind = core::Fault::kForceLimit;
   force.tick = force.since_tick = 3;
   force.time_s = force.since_s = 0.003;
   EXPECT_EQ(describe(force), "force_limit; since tick 3 (t = 0.003 s)");

@@ -145,7 +145,7 @@ TEST_F(TeleopTickTest, WithoutAutostartOnlyThePresentPositionIsSent) {
     ASSERT_EQ(motors_.last.goal_position_rad, away_) << "tick " << i;  // never the home pose
   }
   EXPECT_EQ(motors_.writes, 500);
-  EXPECT_EQ(tick_->last_output().status, core::ControllerStatus::kHolding);
+  EXPECT_EQ(tick_->last_output().status, core::Progress::kHolding);
 }
 
 TEST_F(TeleopTickTest, AutostartHomesAtBoundedSpeedThenFollowsWithoutAFault) {
@@ -161,7 +161,7 @@ TEST_F(TeleopTickTest, AutostartHomesAtBoundedSpeedThenFollowsWithoutAFault) {
   run(3000);
   EXPECT_EQ(tick_->state(), State::kFollowing);
   EXPECT_EQ(tick_->fault_count(), 0u);
-  EXPECT_EQ(tick_->last_output().status, core::ControllerStatus::kOk);
+  EXPECT_EQ(tick_->last_output().status, core::Progress::kOk);
   EXPECT_GT(tick_->last_output().reference_m, 0.0);
   EXPECT_GT((motors_.last.goal_position_rad - params_.home_q_rad).norm(), 1e-4);
 }
@@ -320,7 +320,7 @@ TEST_F(TeleopTickTest, FaultDuringHomingLatchesHoldsAndClearFaultDoesNotRestart)
   motors_.read_result = hw::HwResult::kCommError;
   run(3);
   ASSERT_EQ(tick_->state(), State::kFault);
-  EXPECT_EQ(tick_->faults()[0].kind, FaultKind::kMotorRead);
+  EXPECT_EQ(tick_->faults()[0].kind, core::Fault::kMotorRead);
   // Homing goals went out on the failed reads before the fault; the hold is the last read.
   EXPECT_EQ(motors_.last.goal_position_rad, last_read);
   EXPECT_NE(last_read, away_);
@@ -378,7 +378,7 @@ TEST_F(TeleopTickTest, StepTooLargeLatchesAFaultAndHolds) {
   run(50);
   EXPECT_EQ(tick_->state(), State::kFault);
   ASSERT_EQ(tick_->fault_count(), 1u);
-  EXPECT_EQ(tick_->faults()[0].kind, FaultKind::kStepTooLarge);
+  EXPECT_EQ(tick_->faults()[0].kind, core::Fault::kStepTooLarge);
   expect_holds(State::kFault, 100);  // latched although nothing new happened
   EXPECT_EQ(tick_->fault_count(), 1u);
 }
@@ -407,7 +407,7 @@ TEST_F(TeleopTickTest, HardwareErrorsFaultOnlyPastTheCount) {
   motors_.read_result = hw::HwResult::kTimeout;
   run(5);
   EXPECT_EQ(tick_->state(), State::kFault);
-  EXPECT_EQ(tick_->faults()[0].kind, FaultKind::kMotorRead);
+  EXPECT_EQ(tick_->faults()[0].kind, core::Fault::kMotorRead);
   EXPECT_EQ(tick_->faults()[0].detail, static_cast<std::uint8_t>(hw::HwResult::kTimeout));
   EXPECT_EQ(tick_->motor_read_errors(), 9u);
 }
@@ -421,7 +421,7 @@ TEST_F(TeleopTickTest, AMotorAlertLatchesAtOnceNamingTheMotorAndItsBitsAndIsNoRe
   run(1);
   ASSERT_EQ(tick_->state(), State::kFault) << "no N-in-a-row wait: the motor has shut down";
   const FaultRecord& f = tick_->faults()[0];
-  EXPECT_EQ(f.kind, FaultKind::kMotorAlert);
+  EXPECT_EQ(f.kind, core::Fault::kMotorAlert);
   EXPECT_EQ(f.joint, 1);
   EXPECT_EQ(f.motor_id, 12);
   EXPECT_EQ(f.bits, 0x20U);
@@ -447,7 +447,7 @@ TEST_F(TeleopTickTest, ANoReplyFaultNamesTheSilentMotorAndWhenItBegan) {
   run(5);
   ASSERT_EQ(tick_->state(), State::kFault);
   const FaultRecord& f = tick_->faults()[0];
-  EXPECT_EQ(f.kind, FaultKind::kMotorRead);
+  EXPECT_EQ(f.kind, core::Fault::kMotorRead);
   EXPECT_EQ(f.joint, 2);
   EXPECT_EQ(f.motor_id, 13);
   EXPECT_EQ(f.since_tick, 10U);

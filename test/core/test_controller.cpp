@@ -68,7 +68,7 @@ TEST(Controller, SendsNothingBeforeAMeasurementIsCaptured) {
   ControllerOutput out;
   EXPECT_FALSE(c.has_goal());
   EXPECT_FALSE(c.follow());  // no goal to follow from
-  EXPECT_EQ(c.update(in, out), ControllerStatus::kNoGoal);
+  EXPECT_EQ(c.update(in, out), Progress::kNoGoal);
   EXPECT_FALSE(out.motor_goal_rad.allFinite());  // the log shows nan: nothing was sent
 }
 
@@ -83,7 +83,7 @@ TEST(Controller, HoldsTheCapturedPositionBitForBit) {
   ControllerOutput out;
   for (int k = 0; k < 100; ++k) {
     in.time_s = k * kDt;
-    EXPECT_EQ(c.update(in, out), ControllerStatus::kHolding);
+    EXPECT_EQ(c.update(in, out), Progress::kHolding);
     EXPECT_EQ(out.motor_goal_rad, gamma);
   }
 }
@@ -96,9 +96,9 @@ TEST(Controller, TheStepGuardRefusesAHoldFarFromTheLastGoal) {
   ControllerInput in;
   in.motor_position_rad = gamma;
   ControllerOutput out;
-  ASSERT_EQ(c.update(in, out), ControllerStatus::kHolding);
+  ASSERT_EQ(c.update(in, out), Progress::kHolding);
   ASSERT_TRUE(c.hold(gamma + JointVector::Constant(0.1)));  // 0.05 rad of joint: > 0.01
-  EXPECT_EQ(c.update(in, out), ControllerStatus::kStepTooLarge);
+  EXPECT_EQ(c.update(in, out), Fault::kStepTooLarge);
   EXPECT_EQ(out.motor_goal_rad, gamma);
 }
 
@@ -120,8 +120,8 @@ TEST(Controller, HomesFromAwayAtBoundedSpeedThenFollowsWithoutAJump) {
   ControllerOutput out;
   JointVector q_prev = away;
   int ticks = 0;
-  ControllerStatus st = ControllerStatus::kHoming;
-  for (; st == ControllerStatus::kHoming && ticks < 100000; ++ticks) {
+  ControllerStatus st = Progress::kHoming;
+  for (; st == Progress::kHoming && ticks < 100000; ++ticks) {
     st = c.update(in, out);
     if (ticks == 0) {
       EXPECT_EQ(out.motor_goal_rad, gamma0);  // the first goal: where it is
@@ -131,14 +131,14 @@ TEST(Controller, HomesFromAwayAtBoundedSpeedThenFollowsWithoutAJump) {
     q_prev = out.q_target_rad;
     in.motor_position_rad = out.motor_goal_rad;
   }
-  ASSERT_EQ(st, ControllerStatus::kHomed);
+  ASSERT_EQ(st, Progress::kHomed);
   EXPECT_EQ(out.q_target_rad, p.home_q_rad);  // exactly home
   // 0.5 rad of joint 6 at 0.5 rad/s and 1 rad/s²: 0.5/0.5 + 0.5/1 = 1.5 s.
   EXPECT_NEAR(ticks * p.period_s, 1.5, 2 * p.period_s);
   ASSERT_TRUE(c.follow());
   for (int k = 0; k < 3000; ++k) {
     at_time(sine(), k * kDt, in);
-    ASSERT_EQ(c.update(in, out), ControllerStatus::kOk) << k;
+    ASSERT_EQ(c.update(in, out), Progress::kOk) << k;
     ASSERT_LE((out.q_target_rad - q_prev).cwiseAbs().maxCoeff(), p.max_joint_step_rad);
     if (k == 0) {
       EXPECT_LT((out.q_target_rad - p.home_q_rad).cwiseAbs().maxCoeff(), 1e-9);
@@ -169,7 +169,7 @@ TEST(Controller, TracksTheSineInCartesianSpace) {
   for (int k = 0; k < 20000; k += 7) {
     at_time(sine(), k * kDt, in);
     in.motor_position_rad = out.motor_goal_rad;
-    ASSERT_EQ(c.update(in, out), ControllerStatus::kOk) << "t=" << in.time_s;
+    ASSERT_EQ(c.update(in, out), Progress::kOk) << "t=" << in.time_s;
     const Eigen::Isometry3d achieved = fk.base_T_tool(out.q_target_rad);
     const Eigen::Vector3d expected = c.base_T_tool_home().translation() +
                                      0.005 * std::sin(0.5 * in.time_s) * Eigen::Vector3d::UnitX();
@@ -193,7 +193,7 @@ TEST(Controller, HoldsOnNonFiniteMeasurement) {
   in.motor_position_rad = gamma0;
   in.motor_position_rad[3] = std::numeric_limits<double>::quiet_NaN();
   ControllerOutput out;
-  EXPECT_EQ(c.update(in, out), ControllerStatus::kInvalidInput);
+  EXPECT_EQ(c.update(in, out), Fault::kInvalidInput);
   EXPECT_EQ(out.motor_goal_rad, gamma0);
   EXPECT_TRUE(out.motor_goal_rad.allFinite());
 }
@@ -212,10 +212,10 @@ TEST(Controller, HoldsWhenTheTargetIsUnreachable) {
   in.motor_position_rad = gamma0;
   ControllerOutput out;
   at_time(sine(5.0), 0.0, in);  // following begins at the master's zero: the anchor
-  EXPECT_EQ(c.update(in, out), ControllerStatus::kOk);
+  EXPECT_EQ(c.update(in, out), Progress::kOk);
   const JointVector held = out.motor_goal_rad;
   at_time(sine(5.0), std::numbers::pi, in);  // sin(0.5·π) = 1: 5 m, far outside the reach
-  EXPECT_EQ(c.update(in, out), ControllerStatus::kIkFailed);
+  EXPECT_EQ(c.update(in, out), Fault::kIkFailed);
   EXPECT_NE(out.ik_status, IkStatus::kOk);
   EXPECT_EQ(out.motor_goal_rad, held);
 }

@@ -61,7 +61,7 @@ TEST(ControllerAdaptive, JointSpaceDrivesOneJointAndHoldsTheOthers) {
   Controller c(m, joint_space(CompensationMode::kNone));
   start_following(c);
   ControllerOutput out;
-  ASSERT_EQ(c.update(at(kDt, 0.002, home()), out), ControllerStatus::kOk);
+  ASSERT_EQ(c.update(at(kDt, 0.002, home()), out), Progress::kOk);
   JointVector expected = home();
   expected[2] += 0.002;  // inside the URDF speed (3.14 mrad a tick)
   EXPECT_TRUE(out.q_target_rad.isApprox(expected, kTol));
@@ -81,23 +81,22 @@ TEST(ControllerAdaptive, JointSpaceHoldsWhileDisabledOrClutchedAndResumesWithout
     start_following(c);
     ControllerOutput out;
     int n = 1;
-    for (; n <= 5; ++n)
-      ASSERT_EQ(c.update(at(n * kDt, 0.001 * n, home()), out), ControllerStatus::kOk);
+    for (; n <= 5; ++n) ASSERT_EQ(c.update(at(n * kDt, 0.001 * n, home()), out), Progress::kOk);
     const double held = out.q_target_rad[2];
     EXPECT_NEAR(held, home()[2] + 0.005, kTol);
     for (; n <= 15; ++n) {  // the master goes on to 15 mrad meanwhile
       ControllerInput in = at(n * kDt, 0.001 * n, home());
       in.master.clutch = by_clutch;
       in.master.enabled = by_clutch;
-      ASSERT_EQ(c.update(in, out), ControllerStatus::kOk);
+      ASSERT_EQ(c.update(in, out), Progress::kOk);
       EXPECT_EQ(out.q_target_rad[2], held) << n;
       EXPECT_EQ(out.mapping_flags, by_clutch ? kMappingClutched : kMappingDisabled);
     }
-    ASSERT_EQ(c.update(at(n * kDt, 0.001 * n, home()), out), ControllerStatus::kOk);
+    ASSERT_EQ(c.update(at(n * kDt, 0.001 * n, home()), out), Progress::kOk);
     EXPECT_EQ(out.mapping_flags, kMappingReanchored);
     EXPECT_NEAR(out.q_target_rad[2], held, kTol);  // engaged again where it stood
     ++n;
-    ASSERT_EQ(c.update(at(n * kDt, 0.001 * n, home()), out), ControllerStatus::kOk);
+    ASSERT_EQ(c.update(at(n * kDt, 0.001 * n, home()), out), Progress::kOk);
     EXPECT_NEAR(out.q_target_rad[2], held + 0.001, kTol);  // and the increments count from there
   }
 }
@@ -110,7 +109,7 @@ TEST(ControllerAdaptive, OneTickFollowsTheLawOnDisplacementsFromTheAnchor) {
   JointVector y = home();
   y[2] += 0.0012;  // the output 1.2 mrad ahead of where following began
   ControllerOutput out;
-  ASSERT_EQ(c.update(at(kDt, 0.001, y), out), ControllerStatus::kOk);
+  ASSERT_EQ(c.update(at(kDt, 0.001, y), out), Progress::kOk);
   // y_r = 0.001, e = y − y_r = 0.0002, ∫e = e·dt, ω = e + α∫e, D̂(0) = 0, χ̂(0) = 1:
   // u = y_r − k·ω (design: ū = y_r − k·ω − sgn(ω)·D̂, u = χ̂·ū; ė dropped).
   const double e = 0.0002;
@@ -134,7 +133,7 @@ TEST(ControllerAdaptive, TheMaskAndMissingFeedbackLeaveTheReference) {
   JointVector y = home();
   y[2] += 0.05;
   ControllerOutput out;
-  ASSERT_EQ(c.update(at(kDt, 0.001, y), out), ControllerStatus::kOk);
+  ASSERT_EQ(c.update(at(kDt, 0.001, y), out), Progress::kOk);
   EXPECT_EQ(out.q_target_rad[2], out.q_reference_rad[2]);
   EXPECT_EQ(out.adaptive_active & 0b100, 0);
 
@@ -142,11 +141,11 @@ TEST(ControllerAdaptive, TheMaskAndMissingFeedbackLeaveTheReference) {
   p.adaptive_joints.fill(true);
   Controller d(m, p);
   start_following(d);
-  ASSERT_EQ(d.update(at(kDt, 0.001, y, false), out), ControllerStatus::kOk);
+  ASSERT_EQ(d.update(at(kDt, 0.001, y, false), out), Progress::kOk);
   EXPECT_EQ(out.adaptive_active, 0);
   EXPECT_EQ(out.q_target_rad, out.q_reference_rad);
   y[2] = std::numeric_limits<double>::quiet_NaN();
-  ASSERT_EQ(d.update(at(2 * kDt, 0.002, y), out), ControllerStatus::kOk);
+  ASSERT_EQ(d.update(at(2 * kDt, 0.002, y), out), Progress::kOk);
   EXPECT_EQ(out.adaptive_active, 0b111011);
   EXPECT_EQ(out.q_target_rad[2], out.q_reference_rad[2]);
   EXPECT_EQ(out.adaptive_chi[2], p.adaptive.chi_initial);
@@ -166,7 +165,7 @@ TEST(ControllerAdaptive, ALargeCorrectionSaturatesInsideTheGuardsInsteadOfFaulti
                                                                p.safety.velocity_limit_scale * kDt);
   double last = home()[2];
   for (int n = 1; n <= 20; ++n) {
-    ASSERT_EQ(c.update(at(n * kDt, 0.0, y), out), ControllerStatus::kOk) << n;
+    ASSERT_EQ(c.update(at(n * kDt, 0.0, y), out), Progress::kOk) << n;
     EXPECT_NEAR(out.q_target_rad[2] - last, step, kTol) << n;
     last = out.q_target_rad[2];
   }
@@ -183,7 +182,7 @@ TEST(ControllerAdaptive, CartesianModeRunsTheLawOnTheIkResult) {
   ControllerInput in = at(kDt, 0.0, y);
   in.master.pose = Eigen::Isometry3d::Identity();  // the anchor: the IK gives home() back
   ControllerOutput out;
-  ASSERT_EQ(c.update(in, out), ControllerStatus::kOk);
+  ASSERT_EQ(c.update(in, out), Progress::kOk);
   EXPECT_TRUE(out.q_reference_rad.isApprox(home(), 1e-9));
   EXPECT_EQ(out.adaptive_active, 0b111111);
   EXPECT_LT(out.q_target_rad[0], out.q_reference_rad[0]);  // the output ahead: u pulls back
@@ -203,7 +202,7 @@ TEST(ControllerAdaptive, SeededRandomFeedbackGivesFiniteGoalsWithinTheGuard) {
     const double y_r = 0.3 * std::sin(2.0 * t);
     JointVector y = home();
     y[2] += y_r + noise(rng);
-    ASSERT_EQ(c.update(at(t, y_r, y), out), ControllerStatus::kOk) << n;
+    ASSERT_EQ(c.update(at(t, y_r, y), out), Progress::kOk) << n;
     ASSERT_TRUE(out.motor_goal_rad.allFinite());
     ASSERT_LE((out.q_target_rad - last).cwiseAbs().maxCoeff(), p.max_joint_step_rad);
     ASSERT_GE(out.adaptive_chi[2], p.adaptive.chi_min);

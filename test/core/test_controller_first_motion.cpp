@@ -90,8 +90,7 @@ TEST(ControllerFirstMotion, FollowingRandomJumpsNoGoalStepsOverTheCaps) {
       in.time_s = k * kDt;
       in.master.stamp_s = in.time_s;
       const ControllerStatus st = c.update(in, out);
-      ASSERT_EQ(st, ControllerStatus::kOk)
-          << "run " << run << " tick " << k << ": " << to_string(st);
+      ASSERT_EQ(st, Progress::kOk) << "run " << run << " tick " << k << ": " << to_string(st);
       watch.see(out);
       EXPECT_NE(out.reduced_speed & kReducedSpeedOn, 0);
       if ((out.reduced_speed & kReducedSpeedLimited) != 0) ++limited;
@@ -174,13 +173,13 @@ TEST(ControllerFirstMotion, HomingInTheModeKeepsToTheCapsAndArrivesAtHome) {
   ControllerOutput out;
   CapWatch watch(m, p, start);
   int ticks = 0;
-  ControllerStatus st = ControllerStatus::kHoming;
-  for (; ticks < 200000 && st == ControllerStatus::kHoming; ++ticks) {
+  ControllerStatus st = Progress::kHoming;
+  for (; ticks < 200000 && st == Progress::kHoming; ++ticks) {
     st = c.update(in, out);
     watch.see(out);
     in.motor_position_rad = out.motor_goal_rad;
   }
-  ASSERT_EQ(st, ControllerStatus::kHomed);
+  ASSERT_EQ(st, Progress::kHomed);
   EXPECT_EQ(out.q_target_rad, p.home_q_rad);
   EXPECT_LE(watch.worst_joint(), 1.0);
   EXPECT_LE(watch.worst_tool(), 1.0);
@@ -214,7 +213,7 @@ TEST(ControllerFirstMotion, HomingFartherThanTheBoundIsRefusedNamingTheJoint) {
   ControllerInput in;
   in.motor_position_rad = motors;
   ControllerOutput out;
-  EXPECT_EQ(c.update(in, out), ControllerStatus::kHolding);
+  EXPECT_EQ(c.update(in, out), Progress::kHolding);
   EXPECT_EQ(out.motor_goal_rad, motors);
 
   away[2] = p.home_q_rad[2] + 0.39;
@@ -239,10 +238,10 @@ TEST(ControllerFirstMotion, AJogMovesOneJointByItsStepWithinTheCaps) {
     in.motor_position_rad = motors;
     ControllerOutput out;
     CapWatch watch(m, p, p.home_q_rad);
-    ControllerStatus st = ControllerStatus::kJogging;
+    ControllerStatus st = Progress::kJogging;
     JointVector last = p.home_q_rad;
     int ticks = 0;
-    for (; ticks < 100000 && st == ControllerStatus::kJogging; ++ticks) {
+    for (; ticks < 100000 && st == Progress::kJogging; ++ticks) {
       st = c.update(in, out);
       if (reduced) watch.see(out);
       for (int j = 0; j < kJointCount; ++j) {
@@ -255,7 +254,7 @@ TEST(ControllerFirstMotion, AJogMovesOneJointByItsStepWithinTheCaps) {
       last = out.q_target_rad;
       in.motor_position_rad = out.motor_goal_rad;
     }
-    ASSERT_EQ(st, ControllerStatus::kJogged) << reduced;
+    ASSERT_EQ(st, Progress::kJogged) << reduced;
     EXPECT_DOUBLE_EQ(out.q_target_rad[1], p.home_q_rad[1] - 0.08);
     EXPECT_LE(watch.worst_joint(), 1.0);
     EXPECT_LE(watch.worst_tool(), 1.0);
@@ -299,11 +298,11 @@ TEST(ControllerFirstMotion, TheModeCapsTheProfileVelocity) {
   ControllerInput in;
   in.motor_position_rad = motors;
   ControllerOutput out;
-  ASSERT_EQ(c.update(in, out), ControllerStatus::kHolding);
+  ASSERT_EQ(c.update(in, out), Progress::kHolding);
   EXPECT_EQ(out.profile_velocity_rad_s, JointVector::Constant(0.2));
   EXPECT_EQ(out.motor_goal_rad, motors);  // a hold's goal is the measurement, never capped
   c.set_reduced_speed(false);
-  ASSERT_EQ(c.update(in, out), ControllerStatus::kHolding);
+  ASSERT_EQ(c.update(in, out), Progress::kHolding);
   EXPECT_EQ(out.profile_velocity_rad_s, JointVector::Zero());
 }
 

@@ -36,7 +36,7 @@ double guard_step(const KinematicModel& m, const ControllerParams& p, int j) {
 
 struct JumpRun {
   int ticks_to_converge{-1};  // -1: never
-  ControllerStatus worst{ControllerStatus::kOk};
+  ControllerStatus worst{Progress::kOk};
   double largest_share{0.0};  // the largest joint step over what the velocity guard allows
   JointVector q_final{JointVector::Zero()};
 };
@@ -59,7 +59,7 @@ JumpRun follow_jump(const KinematicModel& m, const ControllerParams& p,
     in.master.stamp_s = in.time_s;
     in.master.pose = k < 10 ? Eigen::Isometry3d::Identity() : jump;
     const ControllerStatus st = c.update(in, out);
-    if (st != ControllerStatus::kOk) {
+    if (st != Progress::kOk) {
       run.worst = st;
       break;
     }
@@ -119,7 +119,7 @@ TEST(ControllerStepLimit, AMasterJumpIsFollowedAtTheGuardsSpeedWithoutAFault) {
     ASSERT_GT((q_first - p.home_q_rad).cwiseAbs().maxCoeff(), 2.0 * guard_step(m, p, 0));
 
     const JumpRun run = follow_jump(m, p, jump, q_expected);
-    EXPECT_EQ(run.worst, ControllerStatus::kOk) << jump_m << ": " << to_string(run.worst);
+    EXPECT_EQ(run.worst, Progress::kOk) << jump_m << ": " << to_string(run.worst);
     EXPECT_LE(run.largest_share, 0.9 + 1e-12) << jump_m;  // the adaptive law's margin
     ASSERT_GE(run.ticks_to_converge, 0) << jump_m << ": never reached the jumped target";
     // At 0.9 × 3.14 mrad a tick the joint with the longest way sets the time.
@@ -137,7 +137,7 @@ TEST(ControllerStepLimit, AJumpBeyondTheStepGuardIsFollowedAtTheStepGuardsShare)
   JointVector q_expected;
   ASSERT_TRUE(expected_joints(m, p, jump, q_expected));
   const JumpRun run = follow_jump(m, p, jump, q_expected);
-  EXPECT_EQ(run.worst, ControllerStatus::kOk) << to_string(run.worst);
+  EXPECT_EQ(run.worst, Progress::kOk) << to_string(run.worst);
   EXPECT_GE(run.ticks_to_converge, 0);
   EXPECT_LE(run.largest_share * guard_step(m, p, 0), 0.9 * p.max_joint_step_rad * (1 + 1e-9));
 }
@@ -167,14 +167,13 @@ TEST(ControllerStepLimit, RandomJumpsConvergeOnTheSameIkBranchWithinTheGuards) {
     ASSERT_LE(run.largest_share, 0.9 + 1e-12) << "trial " << trial;
     ASSERT_TRUE(run.q_final.allFinite());
     if (distance < 0.8 * catch_up_rad) {
-      ASSERT_EQ(run.worst, ControllerStatus::kOk)
-          << "trial " << trial << ": " << to_string(run.worst);
+      ASSERT_EQ(run.worst, Progress::kOk) << "trial " << trial << ": " << to_string(run.worst);
       ASSERT_GE(run.ticks_to_converge, 0)
           << "trial " << trial << ": ended at " << run.q_final.transpose() << ", expected "
           << q_expected.transpose();
       ++converged;
     } else if (distance > 1.2 * catch_up_rad) {
-      ASSERT_EQ(run.worst, ControllerStatus::kStepTooLarge) << "trial " << trial;
+      ASSERT_EQ(run.worst, Fault::kStepTooLarge) << "trial " << trial;
       ++too_far;
     }
   }
@@ -201,7 +200,7 @@ TEST(ControllerStepLimit, ThePositionGuardStillFaultsAtTheMargin) {
   p.safety.joint_limit_margin_rad = 0.02;  // 2 mm along −y needs 13.6 mrad: over the margin
   const JumpRun run =
       follow_jump(m, p, moved({0.0, -0.002, 0.0}, Eigen::Vector3d::Zero()), kNoConvergence);
-  EXPECT_EQ(run.worst, ControllerStatus::kJointPositionLimit) << to_string(run.worst);
+  EXPECT_EQ(run.worst, Fault::kJointPositionLimit) << to_string(run.worst);
   EXPECT_LE(run.q_final[0], m.limits[0].upper_rad - p.safety.joint_limit_margin_rad);
   EXPECT_GT(run.q_final[0], p.home_q_rad[0] + 0.005);  // it got there at the guard's speed
 }
@@ -214,7 +213,7 @@ TEST(ControllerStepLimit, AnIkBranchChangeIsAStepFaultNotAWalk) {
   const ControllerParams p = near_joint_1_limit(m);
   const JumpRun run =
       follow_jump(m, p, moved({0.0, -0.008, 0.0}, Eigen::Vector3d::Zero()), kNoConvergence);
-  EXPECT_EQ(run.worst, ControllerStatus::kStepTooLarge) << to_string(run.worst);
+  EXPECT_EQ(run.worst, Fault::kStepTooLarge) << to_string(run.worst);
   EXPECT_LT((run.q_final - p.home_q_rad).cwiseAbs().maxCoeff(), 0.05) << run.q_final.transpose();
   EXPECT_LE(run.q_final[0], m.limits[0].upper_rad);
 }
@@ -232,7 +231,7 @@ TEST(ControllerStepLimit, ANonFiniteTargetIsRefusedNotShortened) {
   in.master.pose.translation().x() = std::numeric_limits<double>::quiet_NaN();
   ControllerOutput out;
   const ControllerStatus st = c.update(in, out);
-  EXPECT_NE(st, ControllerStatus::kOk) << to_string(st);
+  EXPECT_NE(st, Progress::kOk) << to_string(st);
   EXPECT_EQ(out.motor_goal_rad, gamma);
 }
 

@@ -1,6 +1,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -9,6 +10,8 @@
 
 namespace teleop::core {
 namespace {
+
+constexpr std::optional<Fault> kAllowed;  // no fault: the goal may go
 
 constexpr double kDt = 0.001;  // [s]
 
@@ -94,34 +97,31 @@ TEST(SafetyMonitor, ForceLimitNeedsItsTicksInARow) {
   p.oscillation_enabled = false;
   SafetyMonitor s(p, limits(), kDt);
   const Eigen::Vector3d over(0.0, 0.0, 10.5);
-  for (int k = 0; k < 4; ++k)
-    EXPECT_EQ(s.check_wrench(over, Eigen::Vector3d::Zero()), SafetyCause::kNone);
-  EXPECT_EQ(s.check_wrench(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()), SafetyCause::kNone);
-  for (int k = 0; k < 4; ++k)
-    EXPECT_EQ(s.check_wrench(over, Eigen::Vector3d::Zero()), SafetyCause::kNone);
-  EXPECT_EQ(s.check_wrench(over, Eigen::Vector3d::Zero()), SafetyCause::kForceLimit);
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(s.check_wrench(over, Eigen::Vector3d::Zero()), kAllowed);
+  EXPECT_EQ(s.check_wrench(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()), kAllowed);
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(s.check_wrench(over, Eigen::Vector3d::Zero()), kAllowed);
+  EXPECT_EQ(s.check_wrench(over, Eigen::Vector3d::Zero()), Fault::kForceLimit);
   // A force that cannot be read counts as over the limit.
   s.reset(JointVector::Zero());
   const Eigen::Vector3d nan(std::nan(""), 0.0, 0.0);
-  for (int k = 0; k < 4; ++k)
-    EXPECT_EQ(s.check_wrench(nan, Eigen::Vector3d::Zero()), SafetyCause::kNone);
-  EXPECT_EQ(s.check_wrench(nan, Eigen::Vector3d::Zero()), SafetyCause::kForceLimit);
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(s.check_wrench(nan, Eigen::Vector3d::Zero()), kAllowed);
+  EXPECT_EQ(s.check_wrench(nan, Eigen::Vector3d::Zero()), Fault::kForceLimit);
 }
 
 TEST(SafetyMonitor, AGrowingForceOscillationFaultsBeforeTheForceLimit) {
   SafetyParams p;
   p.force_limit_N = 15.0;
   SafetyMonitor s(p, limits(), kDt);
-  SafetyCause cause = SafetyCause::kNone;
+  std::optional<Fault> cause;
   double force_at_fault = 0.0;
-  for (int k = 0; k < 20000 && cause == SafetyCause::kNone; ++k) {
+  for (int k = 0; k < 20000 && !cause; ++k) {
     const double t = k * kDt;
     // 0.5 N at 3 Hz doubling every second: it would pass 15 N after about 5 s.
     force_at_fault = 0.5 * std::pow(2.0, t) * std::sin(2.0 * std::numbers::pi * 3.0 * t);
     cause =
         s.check_wrench(Eigen::Vector3d(0.0, 0.0, 2.0 + force_at_fault), Eigen::Vector3d::Zero());
   }
-  EXPECT_EQ(cause, SafetyCause::kOscillation);
+  EXPECT_EQ(cause, Fault::kOscillation);
   EXPECT_LT(std::abs(force_at_fault) + 2.0, p.force_limit_N);
 }
 
@@ -140,28 +140,28 @@ TEST(SafetyMonitor, ChecksEveryGoalForNaNRangeAndSpeed) {
   s.reset(JointVector::Zero());
   JointVector q = JointVector::Constant(0.002);
   const JointVector gamma = JointVector::Constant(0.5);
-  EXPECT_EQ(s.check_goal(q, gamma), SafetyCause::kNone);
+  EXPECT_EQ(s.check_goal(q, gamma), kAllowed);
   JointVector fast = q;
   fast[3] += 0.0032;  // 3.2 rad/s against the 3.14 rad/s limit
-  EXPECT_EQ(s.check_goal(fast, gamma), SafetyCause::kJointVelocityLimit);
+  EXPECT_EQ(s.check_goal(fast, gamma), Fault::kJointVelocityLimit);
   fast[3] = q[3] + 0.0031;  // the reference stayed at q: within the limit from there
-  EXPECT_EQ(s.check_goal(fast, gamma), SafetyCause::kNone);
+  EXPECT_EQ(s.check_goal(fast, gamma), kAllowed);
   JointVector out = JointVector::Constant(0.99);
   s.reset(out);
   out[2] = 1.0005;
-  EXPECT_EQ(s.check_goal(out, gamma), SafetyCause::kJointPositionLimit);
+  EXPECT_EQ(s.check_goal(out, gamma), Fault::kJointPositionLimit);
   JointVector nan = JointVector::Zero();
   nan[1] = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(s.check_goal(nan, gamma), SafetyCause::kInvalidGoal);
+  EXPECT_EQ(s.check_goal(nan, gamma), Fault::kInvalidGoal);
   JointVector bad_goal = gamma;
   bad_goal[5] = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(s.check_goal(JointVector::Constant(0.99), bad_goal), SafetyCause::kInvalidGoal);
+  EXPECT_EQ(s.check_goal(JointVector::Constant(0.99), bad_goal), Fault::kInvalidGoal);
 }
 
-TEST(SafetyMonitor, NamesEveryCause) {
-  EXPECT_STREQ(to_string(SafetyCause::kOscillation), "oscillation");
-  EXPECT_STREQ(to_string(SafetyCause::kForceLimit), "force_limit");
-  EXPECT_STREQ(to_string(SafetyCause::kJointVelocityLimit), "joint_velocity_limit");
+TEST(SafetyMonitor, NamesEveryCauseAsTheFaultList) {
+  EXPECT_STREQ(to_string(Fault::kOscillation), "oscillation");
+  EXPECT_STREQ(to_string(Fault::kForceLimit), "force_limit");
+  EXPECT_STREQ(to_string(Fault::kJointVelocityLimit), "joint_velocity_limit");
 }
 
 }  // namespace

@@ -16,8 +16,8 @@
 
 #include <dds/dds.h>
 
+#include <teleop/io/dds/client/topic_echo.hpp>
 #include <teleop/io/dds/participant.hpp>
-#include <teleop/io/dds/topic_echo.hpp>
 
 #include "geometry_msgs.h"
 #include "sensor_msgs.h"

@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include <teleop/io/dds/command_client.hpp>
+#include <teleop/io/dds/client/command_client.hpp>
 #include <teleop/io/dds/command_server.hpp>
 
 #include "../e2e/run_teleopd.hpp"

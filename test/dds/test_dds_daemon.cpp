@@ -14,7 +14,7 @@
 
 #include <gtest/gtest.h>
 
-#include <teleop/io/dds/topic_echo.hpp>
+#include <teleop/io/dds/client/topic_echo.hpp>
 
 #include "../e2e/run_teleopd.hpp"
 #include "dds_peer.hpp"

@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include <teleop/io/dds/topic_echo.hpp>
+#include <teleop/io/dds/client/topic_echo.hpp>
 
 #include "../e2e/rig_sim_process.hpp"
 #include "dds_peer.hpp"

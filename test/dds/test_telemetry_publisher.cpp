@@ -3,8 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <teleop/io/dds/client/topic_echo.hpp>
 #include <teleop/io/dds/telemetry_publisher.hpp>
-#include <teleop/io/dds/topic_echo.hpp>
 
 #include "dds_peer.hpp"
 
@@ -20,7 +20,6 @@ io::dds::TelemetryOptions options(double rate_hz) {
   o.model.l3_m = 0.1;  // any geometry: FK only has to be defined
   o.model.l4_m = 0.1;
   o.state_names = {"init", "ready", "following"};
-  o.fault_names = {"ik_failed"};
   o.extra = [](io::dds::KeyValues& kv) { kv.emplace_back("extra_key", "extra_value"); };
   return o;
 }
@@ -46,7 +45,7 @@ TEST(TelemetryPublisher, PublishesTheSamplesValuesInRosFrames) {
   s.tool_wrench << 1.5, 0.0, 0.0, 0.0, 0.0, 0.25;
   io::TickHealth h;
   h.fault_count = 1;
-  h.last_fault = 0;
+  h.last_fault = core::Fault::kIkFailed;
   h.master_age_s = 0.004;
   std::vector<std::string> c;
   std::vector<std::string> w;

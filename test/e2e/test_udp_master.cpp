@@ -31,8 +31,9 @@ const std::string kSender = std::string(TELEOP_SOURCE_DIR) + "/tools/udp-master/
 // on a loaded machine does not step the joints past their velocity limit when it catches up
 // with a master that moved in real time.
 constexpr double kAmplitudeM = 0.003;
-constexpr double kStale = static_cast<double>(core::ControllerStatus::kMasterStale);
-constexpr double kOk = static_cast<double>(core::ControllerStatus::kOk);
+// The log's controller_status codes.
+constexpr double kStale = core::ControllerStatus(core::Progress::kMasterStale).code();
+constexpr double kOk = core::ControllerStatus(core::Progress::kOk).code();
 
 // A UDP port nothing on 127.0.0.1 uses now (the system's pick, released for teleopd).
 int free_udp_port() {

@@ -70,7 +70,7 @@ struct ClosedLoop {
     // As the daemon does: home first (the motors report whole ticks, so the measured start is
     // a tick off home), then follow from the home pose.
     controller.home(s.position_rad);
-    while (step() == core::ControllerStatus::kHoming) {
+    while (step() == core::Progress::kHoming) {
     }
     controller.follow();
     time_s = 0.0;

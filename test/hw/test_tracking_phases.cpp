@@ -59,7 +59,7 @@ TEST(TrackingPhases, SixPhasesOfFig6dAppear) {
   const double period = 4.0 * 3.14159265358979;  // 2π/ω at 0.5 rad/s [s]
   const int n = static_cast<int>(1.6 * period / testing::kDt);
   for (int k = 0; k < n; ++k) {
-    ASSERT_EQ(loop.tick(), core::ControllerStatus::kOk);
+    ASSERT_EQ(loop.tick(), core::Progress::kOk);
     if (k % 100 == 0) {  // 10 Hz windows
       desired.push_back(loop.out.reference_m);
       measured.push_back(loop.measured_m());

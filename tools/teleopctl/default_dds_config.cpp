@@ -1,14 +1,13 @@
 #include "default_dds_config.hpp"
 
-#include <teleop/app/config_dds.hpp>
-#include <teleop/app/shipped_files.hpp>
+#include <teleop/io/shipped_files.hpp>
 
 namespace teleop::tools {
 
 // The same file teleopd takes when a config leaves dds.config_file out: both ends of a command
 // meet on one loopback configuration.
 std::string default_dds_config() {
-  return app::shipped_config(app::kDefaultDdsConfigName);
+  return io::shipped_config(io::kDefaultDdsConfigName);
 }
 
 }  // namespace teleop::tools

@@ -11,9 +11,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include <teleop/io/dds/command_client.hpp>
+#include <teleop/io/dds/client/command_client.hpp>
+#include <teleop/io/dds/client/topic_echo.hpp>
 #include <teleop/io/dds/participant.hpp>
-#include <teleop/io/dds/topic_echo.hpp>
 
 #include "default_dds_config.hpp"
 #include "master.hpp"

@@ -11,8 +11,8 @@
 
 #include <Eigen/Geometry>
 
-#include <teleop/app/master_input.hpp>
-#include <teleop/io/dds/master_publisher.hpp>
+#include <teleop/io/dds/client/master_publisher.hpp>
+#include <teleop/io/replay_csv.hpp>
 
 #include "status.hpp"
 
@@ -48,7 +48,7 @@ std::vector<Step> replay_steps(const std::string& path) {
   std::ifstream file(path);
   if (!file) throw std::runtime_error(path + ": cannot open the file");
   std::vector<Step> steps;
-  for (const core::MasterSample& s : app::read_replay_csv(file, path)) {
+  for (const core::MasterSample& s : io::read_replay_csv(file, path)) {
     const Eigen::Quaterniond q(s.pose.rotation());
     const Eigen::Vector3d p = s.pose.translation();
     steps.push_back({s.stamp_s,

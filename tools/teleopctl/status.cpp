@@ -4,7 +4,7 @@
 #include <string>
 #include <unistd.h>
 
-#include <teleop/io/dds/topic_echo.hpp>
+#include <teleop/io/dds/client/topic_echo.hpp>
 
 namespace teleop::tools {
 namespace {

@@ -6,12 +6,13 @@
 #include <string>
 
 #include <teleop/app/config_visitor.hpp>
+#include <teleop/io/shipped_files.hpp>
 
 namespace teleop::app {
 
 /// The shipped Cyclone DDS configuration (loopback only): dds.config_file's default, found by
 /// shipped_config() wherever teleopd is started.
-inline constexpr const char* kDefaultDdsConfigName = "cyclonedds-loopback.xml";
+inline constexpr const char* kDefaultDdsConfigName = io::kDefaultDdsConfigName;
 
 /// dds: the DDS node.
 struct DdsConfig {

@@ -1,9 +1,6 @@
 #pragma once
-// The master source the config names (master.source), built at start-up, and the replay CSV's
-// reader. The format, one sample a row after a header line:
-//   time_s,x_m,y_m,z_m,qx,qy,qz,qw,clutch[,buttons]
-// time from 0 and increasing [s], the master's position [m] and a unit quaternion, clutch 0/1,
-// buttons an optional unsigned bit mask (bit 1: the enable button); '#' lines are comments. The UDP
+// The master source the config names (master.source), built at start-up, and the replay CSV
+// (io/replay_csv.hpp: the format) read with its errors under the key master.replay.path. The UDP
 // master (master.source: udp) is built here too; master_section.cpp reports its counters.
 
 #include <functional>
@@ -18,7 +15,7 @@
 
 namespace teleop::app {
 
-/// Reads a replay CSV; throws ConfigError naming the file and line of the first bad row.
+/// io::read_replay_csv; throws ConfigError naming the file and line of the first bad row.
 [[nodiscard]] std::vector<core::MasterSample> read_replay_csv(std::istream& in,
                                                               const std::string& name);
 

@@ -99,7 +99,7 @@ class TeleopTick final : public TickHandler {
     return published_state_.load(std::memory_order_acquire);
   }
   /// The kind of the last latched fault (meaningful once published_faults() > 0).
-  [[nodiscard]] FaultKind published_fault() const noexcept {
+  [[nodiscard]] core::Fault published_fault() const noexcept {
     return published_fault_.load(std::memory_order_acquire);
   }
   [[nodiscard]] std::size_t published_faults() const noexcept {
@@ -170,13 +170,13 @@ class TeleopTick final : public TickHandler {
   };
 
   /// A failed call is counted; N in a row latch kind.
-  void count(hw::HwResult result, ErrorCounter& counter, FaultKind kind, std::uint64_t tick,
+  void count(hw::HwResult result, ErrorCounter& counter, core::Fault kind, std::uint64_t tick,
              double time_s) noexcept;
   /// A read's result: a device that reports a fault of its own (a motor's alert, the F/T's
   /// status word) latches device_fault at once, a reading rather than a read error; a read
   /// that brought nothing counts toward kind.
-  void count_read(hw::HwResult result, ErrorCounter& counter, FaultKind kind,
-                  FaultKind device_fault, std::uint64_t tick, double time_s) noexcept;
+  void count_read(hw::HwResult result, ErrorCounter& counter, core::Fault kind,
+                  core::Fault device_fault, std::uint64_t tick, double time_s) noexcept;
   /// The first motor whose reply failed (bits: all that did), from the newest state.
   void name_failed_motor(FaultRecord& fault) const noexcept;
   /// The first alarmed motor and its hardware error bits.
@@ -227,7 +227,7 @@ class TeleopTick final : public TickHandler {
   std::atomic<std::uint64_t> gains_applied_{0};
   std::atomic<std::uint64_t> ticks_done_{0};
   std::atomic<State> published_state_{State::kInit};
-  std::atomic<FaultKind> published_fault_{FaultKind::kIkFailed};
+  std::atomic<core::Fault> published_fault_{core::Fault::kIkFailed};
   std::atomic<std::size_t> published_faults_{0};
   std::atomic<std::uint64_t> requests_taken_{0};
   std::atomic<bool> last_request_accepted_{false};

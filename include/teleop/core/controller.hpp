@@ -134,7 +134,7 @@ struct ControllerOutput {
   JointVector profile_velocity_rad_s{JointVector::Zero()};       ///< profile velocity, 0 = highest
   JointVector profile_acceleration_rad_s2{JointVector::Zero()};  ///< profile accel., 0 = highest
   IkStatus ik_status{IkStatus::kOk};                             ///< status of this tick's IK
-  ControllerStatus status{ControllerStatus::kNoGoal};            ///< status of this tick
+  ControllerStatus status{Progress::kNoGoal};                    ///< status of this tick
 };
 
 /// Throws ParameterError (a std::invalid_argument naming the parameter) on parameters no step

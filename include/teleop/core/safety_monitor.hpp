@@ -2,26 +2,17 @@
 // The safety layer between the actuated trajectory and the motors: a force limit held for N
 // ticks, the oscillation detector (on X_f and on the force, per axis), the URDF's joint position
 // and velocity limits, the master watchdog and a check of every goal for NaN and range. Faults
-// name their cause; the watchdog only holds.
+// are core::Fault values (none: the goal may go); the watchdog only holds.
 
 #include <array>
 #include <cstdint>
+#include <optional>
 
+#include <teleop/core/fault.hpp>
 #include <teleop/core/kinematic_model.hpp>
 #include <teleop/core/oscillation_detector.hpp>
 
 namespace teleop::core {
-
-enum class SafetyCause : std::uint8_t {
-  kNone,                ///< nothing wrong
-  kForceLimit,          ///< |F| above force_limit_N for force_limit_ticks ticks in a row
-  kOscillation,         ///< a fast oscillation of X_f or F that does not die out
-  kJointPositionLimit,  ///< a joint target outside the URDF's limits
-  kJointVelocityLimit,  ///< a joint target moving faster than the URDF's velocity limit
-  kInvalidGoal,         ///< a non-finite joint target or motor goal
-};
-
-[[nodiscard]] const char* to_string(SafetyCause cause) noexcept;
 
 struct SafetyParams {
   double force_limit_N{15.0};                    ///< |F| at tool0 that is a fault when held [N]
@@ -51,11 +42,11 @@ class SafetyMonitor {
   /// True when the master's newest sample is too old (or none has come) at time t.
   [[nodiscard]] bool master_stale(double time_s, double stamp_s, bool valid) const noexcept;
   /// The force at tool0 [N] and X_f (translation [m]) of this tick.
-  [[nodiscard]] SafetyCause check_wrench(const Eigen::Vector3d& force_N,
-                                         const Eigen::Vector3d& displacement_m) noexcept;
-  /// A joint target and its motor goal; on kNone the target becomes the velocity reference.
-  [[nodiscard]] SafetyCause check_goal(const JointVector& q_rad,
-                                       const JointVector& motor_goal_rad) noexcept;
+  [[nodiscard]] std::optional<Fault> check_wrench(const Eigen::Vector3d& force_N,
+                                                  const Eigen::Vector3d& displacement_m) noexcept;
+  /// A joint target and its motor goal; when allowed the target becomes the velocity reference.
+  [[nodiscard]] std::optional<Fault> check_goal(const JointVector& q_rad,
+                                                const JointVector& motor_goal_rad) noexcept;
 
   /// A live change of the force limit (the sender allows only a tighter one).
   void set_force_limit(double force_limit_N) noexcept { params_.force_limit_N = force_limit_N; }

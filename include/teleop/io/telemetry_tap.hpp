@@ -5,6 +5,7 @@
 
 #include <cstdint>
 
+#include <teleop/core/fault.hpp>
 #include <teleop/io/telemetry_sample.hpp>
 
 namespace teleop::io {
@@ -12,7 +13,7 @@ namespace teleop::io {
 /// The loop's health at one tick: what the daemon's diagnostics report beside the sample.
 struct TickHealth {
   std::uint32_t fault_count{0};         ///< faults latched since start
-  std::uint8_t last_fault{0};           ///< the last one's kind (the app's fault enum value)
+  core::Fault last_fault{};             ///< the last one's kind (when fault_count > 0)
   std::uint64_t motor_read_errors{0};   ///< failed motor reads since start
   std::uint64_t motor_write_errors{0};  ///< failed motor writes since start
   std::uint64_t ft_read_errors{0};      ///< failed F/T reads since start

@@ -31,7 +31,6 @@ struct TelemetryOptions {
   double loop_rate_hz{1000.0};           ///< the loop's tick rate [Hz]
   core::KinematicModel model;            ///< for tool_pose and target_pose
   std::vector<std::string> state_names;  ///< TelemetrySample::state value → name
-  std::vector<std::string> fault_names;  ///< TickHealth::last_fault value → name
   /// The loop's overrun count, read on the publisher thread (null: not reported).
   const std::atomic<std::uint64_t>* overruns{nullptr};
   /// More diagnostics, appended on the publisher thread (master input counts, command counts).

@@ -1,4 +1,4 @@
-#include <teleop/io/dds/master_publisher.hpp>
+#include <teleop/io/dds/client/master_publisher.hpp>
 
 #include "dds_entities.hpp"
 #include "geometry_msgs.h"

@@ -1,7 +1,7 @@
 #include <thread>
 #include <unistd.h>
 
-#include <teleop/io/dds/command_client.hpp>
+#include <teleop/io/dds/client/command_client.hpp>
 
 #include "dds_entities.hpp"
 #include "teleop_msgs.h"

@@ -1,7 +1,7 @@
 #include <array>
 #include <stdexcept>
 
-#include <teleop/io/dds/topic_echo.hpp>
+#include <teleop/io/dds/client/topic_echo.hpp>
 
 #include "dds_entities.hpp"
 #include "message_json.hpp"

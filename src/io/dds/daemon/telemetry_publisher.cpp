@@ -160,7 +160,7 @@ void TelemetryPublisher::publish_diagnostics(const Item& item, double stamp_s) n
     KeyValues kv{
         {"state", state},
         {"fault_count", std::to_string(h.fault_count)},
-        {"last_fault", h.fault_count > 0 ? name_in(options_.fault_names, h.last_fault) : ""},
+        {"last_fault", h.fault_count > 0 ? core::to_string(h.last_fault) : ""},
         {"overruns", options_.overruns != nullptr
                          ? std::to_string(options_.overruns->load(std::memory_order_relaxed))
                          : ""},
