@@ -63,6 +63,8 @@ std::string cause(const FaultRecord& f) {
   switch (f.kind) {
     case core::Fault::kMotorAlert:
       return "hardware error " + bits_text(hw::kMotorErrorBits, f.bits, 2) + ", torque off";
+    case core::Fault::kMotorTorqueOff:
+      return "Torque Enable reads 0 with no alert, the joint limp";
     case core::Fault::kFtStatus:
       return "status word " + bits_text(hw::kFtStatusBits, f.bits, 8);
     case core::Fault::kMotorRead:

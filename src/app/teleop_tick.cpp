@@ -138,10 +138,21 @@ void TeleopTick::count_read(hw::HwResult result, ErrorCounter& counter, core::Fa
   FaultRecord f = fault_now(device_fault, tick, time_s, result);
   if (device_fault == core::Fault::kMotorAlert) {
     name_alarmed_motor(f);
+  } else if (device_fault == core::Fault::kMotorTorqueOff) {
+    name_limp_motor(f);
   } else {
     f.bits = ft_reading_.status;
   }
   latch(f);
+}
+
+void TeleopTick::name_limp_motor(FaultRecord& f) const noexcept {
+  for (std::size_t j = 0; j < kJointCount; ++j) {
+    if ((motor_state_.torque_off & (1U << j)) == 0) continue;
+    f.joint = static_cast<std::int8_t>(j);
+    f.motor_id = hardware_.motors->motor_id(j);
+    return;
+  }
 }
 
 core::MoveCheck TeleopTick::last_refusal() const noexcept {
@@ -290,8 +301,14 @@ TickAction TeleopTick::on_tick(std::uint64_t tick, double time_s) noexcept {
   hw::HwResult ft_read = hw::HwResult::kNotActive;
   if (!released_) {  // released: not read, and not counted as failed either
     motor_read = hardware_.motors->read(motor_state_);
-    count_read(motor_read, motor_read_, core::Fault::kMotorRead, core::Fault::kMotorAlert, tick,
-               time_s);
+    // A device error from the motors: an alert (its bits read), else a motor found limp.
+    const bool alarmed =
+        std::any_of(motor_state_.hardware_error.begin(), motor_state_.hardware_error.end(),
+                    [](std::uint8_t e) { return e != 0; });
+    const core::Fault device_fault = alarmed || motor_state_.torque_off == 0
+                                         ? core::Fault::kMotorAlert
+                                         : core::Fault::kMotorTorqueOff;
+    count_read(motor_read, motor_read_, core::Fault::kMotorRead, device_fault, tick, time_s);
     ft_read = hardware_.ft->read(ft_reading_);
     count_read(ft_read, ft_read_, core::Fault::kFtRead, core::Fault::kFtStatus, tick, time_s);
   }

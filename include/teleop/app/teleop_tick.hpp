@@ -181,6 +181,7 @@ class TeleopTick final : public TickHandler {
   void name_failed_motor(FaultRecord& fault) const noexcept;
   /// The first alarmed motor and its hardware error bits.
   void name_alarmed_motor(FaultRecord& fault) const noexcept;
+  void name_limp_motor(FaultRecord& fault) const noexcept;
   void latch(const FaultRecord& fault) noexcept;
   void handle_requests(bool measured) noexcept;
   void enter_state_mode(double time_s) noexcept;

@@ -79,6 +79,12 @@ inline constexpr const char* kHolds = "latches fault: holds the last good positi
     "refuses torque until it is rebooted",                                                       \
     "find the cause (load, temperature, supply), then `clear`: it reboots the alarmed motor, "   \
     "writes its settings again and holds where it is; `start`")                                  \
+  X(kMotorTorqueOff, "motor_torque_off", kNoStatusCode,                                          \
+    "a motor reads Torque Enable 0 while the daemon holds it on, with no alert (another "        \
+    "program on the bus, or a brown-out that reset its RAM): the joint is limp",                 \
+    "latches fault at once: the other motors hold the last good position",                       \
+    "find who switched it off (another tool on the bus, the supply), then `clear`: it switches " \
+    "the torque on again at the present position; `start`")                                      \
   X(kFtStatus, "ft_status", kNoStatusCode,                                                       \
     "an F/T record's status word has a fault bit of `hardware.ft.fault_status_mask` (bit 31 "    \
     "error summary, bit 17 saturation); the text gives the word and its bits",                   \

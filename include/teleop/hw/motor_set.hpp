@@ -32,6 +32,9 @@ struct MotorState {
   JointVector velocity_rad_s{JointVector::Zero()};         ///< present velocity [rad/s]
   JointVector current_A{JointVector::Zero()};              ///< present current [A]
   std::array<std::uint8_t, kJointCount> hardware_error{};  ///< DYNAMIXEL error bits (0 = healthy)
+  /// Bit j: joint j's motor reads torque off while the set holds it on, with no alert (switched
+  /// off by another program on the bus, or its RAM reset by a brown-out): the joint is limp.
+  std::uint8_t torque_off{0};
   /// How each motor's reply went in the newest bus cycle: kTimeout no reply, kCommError a
   /// corrupt one (CRC, short). A fault names the first motor that failed from it; all failed:
   /// the chain as a whole did not answer (a DYNAMIXEL fast sync read names no motor).

@@ -53,7 +53,7 @@ HwResult DynamixelMotorSet::read(MotorState& state) noexcept {
   for (const std::uint8_t e : state.hardware_error) {
     if (e != 0) return HwResult::kDeviceError;
   }
-  return HwResult::kOk;
+  return state.torque_off != 0 ? HwResult::kDeviceError : HwResult::kOk;
 }
 
 HwResult DynamixelMotorSet::write(const MotorCommand& command) noexcept {
@@ -151,6 +151,7 @@ void DynamixelMotorSet::cycle(const Goal* goal) noexcept {
     if (++consecutive_failures_ >= params_.max_consecutive_errors) bus_stats_.faulted = true;
   }
   // An alert: which bits? One status read per cycle, so the pace holds.
+  if (pending_alerts_ == 0) check_torque();
   for (std::size_t j = 0; j < kJointCount && pending_alerts_ != 0; ++j) {
     const auto bit = static_cast<std::uint8_t>(1U << j);
     if ((pending_alerts_ & bit) == 0) continue;
@@ -173,6 +174,22 @@ void DynamixelMotorSet::cycle(const Goal* goal) noexcept {
   cycle_time_.record(monotonic_s() - start);
   bus_stats_.bus = bus_->counters();
   stats_box_.publish(bus_stats_);
+}
+
+void DynamixelMotorSet::check_torque() noexcept {
+  // A motor whose torque was switched off behind the set's back (another program on the bus, a
+  // brown-out that reset its RAM) raises no alert and still answers and takes goals: only Torque
+  // Enable (64) tells. One motor every kTorqueCheckEveryCycles cycles, so the pace holds: at
+  // 1 kHz each motor is read about every 100 ms.
+  constexpr std::uint64_t kTorqueCheckEveryCycles = 16;
+  if (bus_stats_.cycles % kTorqueCheckEveryCycles != 0) return;
+  const std::size_t j = torque_checks_++ % kJointCount;
+  std::array<std::uint8_t, 1> value{};
+  std::uint8_t error = 0;
+  if (bus_->read(params_.ids[j], address::kTorqueEnable, value, error) == BusResult::kOk &&
+      value[0] == 0) {
+    bus_state_.torque_off = static_cast<std::uint8_t>(bus_state_.torque_off | (1U << j));
+  }
 }
 
 BusResult DynamixelMotorSet::read_state(MotorState& state) noexcept {

@@ -155,6 +155,7 @@ void DynamixelMotorSet::activate() {
   }
   bus_->sync_write(address::kGoalPosition, 4, params_.ids, goals);
   sync_write_u8(address::kTorqueEnable, 1);
+  bus_state_.torque_off = 0;
   const auto watchdog = static_cast<std::uint8_t>(
       std::clamp<long>(std::lround(params_.bus_watchdog_s / kBusWatchdogUnit_s), 0, 127));
   sync_write_u8(address::kBusWatchdog, watchdog);

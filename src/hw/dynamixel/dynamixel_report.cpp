@@ -98,7 +98,9 @@ RecoverResult DynamixelMotorSet::recover() noexcept {
   const DynamixelStats s = stats();
   bool alarmed = false;
   for (const std::uint8_t e : bus_state_.hardware_error) alarmed = alarmed || e != 0;
-  if (!s.faulted && !alarmed && latest_.result == HwResult::kOk) {
+  // A motor found limp (torque off behind the set's back) comes back with the activation's
+  // torque on, its goal its present position.
+  if (!s.faulted && !alarmed && bus_state_.torque_off == 0 && latest_.result == HwResult::kOk) {
     return RecoverResult::kNothingToRecover;
   }
   try {

@@ -109,6 +109,7 @@ class DynamixelMotorSet final : public MotorSet {
 
   void run() noexcept;  // the bus thread
   void cycle(const Goal* goal) noexcept;
+  void check_torque() noexcept;
   BusResult read_state(MotorState& state) noexcept;
   void write_ram_settings(std::size_t joint);
   void expect_ok(BusResult r, std::size_t joint, const char* what) const;
@@ -140,6 +141,7 @@ class DynamixelMotorSet final : public MotorSet {
   bool profile_sent_{false};
   std::uint64_t last_goal_sequence_{0};
   std::uint8_t pending_alerts_{0};  // bit i: joint i raised the alert bit
+  std::uint64_t torque_checks_{0};  // Torque Enable reads made: the next motor to check
   bool plain_until_ok_{false};      // a fast sync read failed: plain ones name the motor
   bool replies_named_{false};       // the last read was a plain one: its per-motor results hold
   int consecutive_failures_{0};
