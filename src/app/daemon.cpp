@@ -2,6 +2,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <stdexcept>
 #include <unistd.h>
 #include <utility>
@@ -99,6 +100,18 @@ Daemon::Daemon(CommandLine cli, LoadedConfig config)
       throw ConfigError("--summary-json", "", e.reason(), cli_.summary_json);
     }
   }
+  try {
+    start_devices();
+  } catch (...) {
+    refuse_start(std::current_exception());
+    throw;
+  }
+}
+
+// The outputs, the devices, the loop and the command paths: a refusal here (a device, the log's
+// path) leaves a summary JSON that says so, not the empty file the opening made.
+void Daemon::start_devices() {
+  const Config& c = loaded_.config;
   // A simulated run with a moving reference is scored against the plant's ground truth, off
   // the loop thread: the log's writer hands each sample to the tracking statistics.
   io::TelemetryLog::Observer observer;
@@ -241,8 +254,13 @@ void Daemon::run() {
     try {
       loop_->start(*tick_);
     } catch (const std::runtime_error& e) {
-      if (loaded_.config.loop.realtime != RealtimeMode::kRequire) throw;
-      throw loaded_.origins.error("loop.realtime", e.what(), "require");
+      std::exception_ptr refused = std::current_exception();
+      if (loaded_.config.loop.realtime == RealtimeMode::kRequire) {
+        refused =
+            std::make_exception_ptr(loaded_.origins.error("loop.realtime", e.what(), "require"));
+      }
+      refuse_start(refused);
+      std::rethrow_exception(refused);
     }
     reload_watcher_ =
         std::jthread([this](const std::stop_token& stop) { watch_reload_requests(stop); });
@@ -252,10 +270,22 @@ void Daemon::run() {
   wall_time_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 }
 
+void Daemon::refuse_start(const std::exception_ptr& error) noexcept {
+  if (!summary_file_.is_open()) return;
+  try {
+    const std::string json = start_refusal_json(exit_code_of(error), what_of(error));
+    if (summary_file_.write(json.data(), json.size()) != 0) (void)summary_file_.truncate(0);
+    (void)summary_file_.close();
+  } catch (...) {  // the refusal itself is what the caller reports; the file stays empty
+  }
+}
+
 int Daemon::finish(int stdout_fd) {
   const Config& c = loaded_.config;
   RunSummary s;
-  s.state = to_string(tick_->state());  // before stopping: following, fault or stopping
+  // Before stopping: following, fault or stopping; a fault a stop signal came after is still
+  // the run's end, for a supervisor reading the JSON as for one reading the exit code.
+  s.state = to_string(tick_->fault_standing() ? State::kFault : tick_->state());
   hardware_->stop(c.safety.torque_off_on_stop);
   if (log_) log_->stop_and_flush();  // bounded: see TelemetryLog's stop budget
   if (const int signo = detail::first_stop_signal(); signo != 0) {

@@ -41,7 +41,8 @@ constexpr std::array<FaultInfo, kFaultKindCount> kTable{{
      "with its new sequence), `clear`, `start`"},
     {FaultKind::kForceLimit, "force_limit",
      "the force at the tool over `safety.force_limit_N` (magnitude) for `safety.force_limit_ticks` "
-     "ticks",
+     "ticks; the unfiltered force (tared, before the low-pass and the deadband: no `wrench.*` "
+     "setting hides it)",
      kHolds, "take the tool out of contact with the master, `clear`, `start`"},
     {FaultKind::kOscillation, "oscillation", "a fast oscillation of X_f or F that does not die out",
      kHolds, "lower the impedance or adaptive gains (`teleopctl tune`), `clear`, `start`"},
@@ -66,6 +67,11 @@ constexpr std::array<FaultInfo, kFaultKindCount> kTable{{
      "an F/T record's status word has a fault bit of `hardware.ft.fault_status_mask` (bit 31 "
      "error summary, bit 17 saturation); the text gives the word and its bits",
      "latches fault at once", "unload the sensor (saturation) or check the box, `clear`, `start`"},
+    {FaultKind::kInvalidImpedance, "invalid_impedance",
+     "the impedance's X_f is not finite (its M, D, K are refused at start-up and live when they "
+     "cannot be discretised: this is the guard behind that check)",
+     kHolds,
+     "report it (a bug) with the `impedance.*` in force (`teleopctl get`); `clear`, `start`"},
 }};
 
 constexpr bool in_enum_order() {

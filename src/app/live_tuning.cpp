@@ -4,6 +4,7 @@
 #include <utility>
 
 #include <teleop/app/live_tuning.hpp>
+#include <teleop/core/parameter_error.hpp>
 
 #include "bounded_wait.hpp"
 
@@ -44,18 +45,39 @@ io::CommandReply reply(bool accepted, std::string message, std::string value = {
   return r;
 }
 
+constexpr const char* kForceLimitKey = "safety.force_limit_N";
+
 // A live key that may only tighten while the arm runs: raising it is a decision for a restart.
 bool loosens(const Config& from, const Config& to, std::string& why) {
   const double now = from.safety.limits.force_limit_N;
   const double next = to.safety.limits.force_limit_N;
   if (next <= now) return false;
-  char buf[160];
+  char buf[200];
   std::snprintf(buf, sizeof buf,
-                "safety.force_limit_N only lowers while running (in force %g N, asked %g N): "
-                "raise it in the file and restart",
-                now, next);
+                "%s only lowers while running (in force %g N, asked %g N): raise it in the file "
+                "and restart",
+                kForceLimitKey, now, next);
   why = buf;
   return true;
+}
+
+// The reply's note on a live-lowered limit a reload leaves as it is.
+std::string kept_limit(const Config& in_force, const Config& file) {
+  char buf[200];
+  std::snprintf(buf, sizeof buf,
+                "%s at %g N as lowered live (the file's %g N would raise it while running: "
+                "restart to take it)",
+                kForceLimitKey, in_force.safety.limits.force_limit_N,
+                file.safety.limits.force_limit_N);
+  return buf;
+}
+
+// "a=1", "b=2" → "a, b".
+std::string keys_of(const std::vector<std::string>& overrides) {
+  std::string keys;
+  for (const std::string& o : overrides)
+    keys += (keys.empty() ? "" : ", ") + o.substr(0, o.find('='));
+  return keys;
 }
 
 }  // namespace
@@ -126,13 +148,11 @@ io::CommandReply LiveTuning::reload() {
   const std::vector<ConfigEntry> now = config_entries(in_force_);
   const std::vector<ConfigEntry> next = config_entries(file);
   std::vector<std::string> overrides;
-  std::string applied;
   std::string skipped;
   for (std::size_t i = 0; i < now.size() && i < next.size(); ++i) {
     if (now[i].value == next[i].value) continue;
     if (now[i].live) {
       overrides.push_back(now[i].key + "=" + next[i].value);
-      applied += (applied.empty() ? "" : ", ") + now[i].key;
     } else {
       skipped += (skipped.empty() ? "" : ", ") + now[i].key;
     }
@@ -142,6 +162,9 @@ io::CommandReply LiveTuning::reload() {
     message += (i == 0 ? "" : ", ") + source_.paths[i];
   }
   message += ": ";
+  // A limit lowered live stays lowered through a reload (raising it is a restart's decision, as
+  // for set); the file's other live keys are applied all the same, and the reply says so.
+  std::string kept;
   if (!overrides.empty()) {
     Config candidate;
     std::string why;
@@ -150,14 +173,23 @@ io::CommandReply LiveTuning::reload() {
     } catch (const ConfigError& error) {
       return reply(false, message + "nothing applied: " + error.what());
     }
-    if (loosens(in_force_, candidate, why)) {
-      return reply(false, message + "nothing applied: " + why);
+    if (std::string loosening; loosens(in_force_, candidate, loosening)) {
+      kept = kept_limit(in_force_, candidate);
+      candidate.safety.limits.force_limit_N = in_force_.safety.limits.force_limit_N;
+      const std::string limit = std::string(kForceLimitKey) + "=";
+      std::erase_if(overrides, [&](const std::string& o) { return o.starts_with(limit); });
     }
-    if (!apply(candidate, why)) return reply(false, message + "nothing applied: " + why);
-    message += "applied " + applied;
+    if (overrides.empty()) {
+      message += "no live key applied";
+    } else if (!apply(candidate, why)) {
+      return reply(false, message + "nothing applied: " + why);
+    } else {
+      message += "applied " + keys_of(overrides);
+    }
   } else {
     message += "no live key changed";
   }
+  if (!kept.empty()) message += "; kept " + kept;
   if (!skipped.empty()) message += "; not applied (start-up only, restart to change): " + skipped;
   return reply(true, message);
 }
@@ -166,6 +198,9 @@ bool LiveTuning::apply(const Config& candidate, std::string& why) {
   core::LiveGains gains;
   try {
     gains = live_gains(candidate);
+  } catch (const core::ParameterError& error) {
+    why = error.parameter() + ": " + error.what();  // the impedance's names are its keys
+    return false;
   } catch (const std::invalid_argument& error) {
     why = error.what();
     return false;

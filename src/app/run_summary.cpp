@@ -36,6 +36,17 @@ std::string quantile_text(const std::optional<LatencyQuantiles>& q, const char* 
 
 }  // namespace
 
+std::string start_refusal_json(int exit_code, const std::string& error) {
+  JsonWriter w;
+  w.begin_object();
+  w.key("state").value("start_refused");
+  w.key("exit_code").value(exit_code);
+  w.key("error").value(error);
+  w.key("ticks").value(std::uint64_t{0});
+  w.end_object();
+  return w.str();
+}
+
 std::string to_json(const RunSummary& s) {
   JsonWriter w;
   w.begin_object();

@@ -59,26 +59,35 @@ int check_config(const CommandLine& cli, const LoadedConfig& loaded_config, std:
   return kExitOk;
 }
 
+int exit_code_of(const std::exception_ptr& error) noexcept {
+  try {
+    std::rethrow_exception(error);
+  } catch (const ConfigError&) {
+    return kExitUsage;
+  } catch (const hw::HardwareError&) {
+    return kExitHardware;
+  } catch (...) {
+    return kExitInternal;
+  }
+}
+
+std::string what_of(const std::exception_ptr& error) {
+  const int code = exit_code_of(error);
+  try {
+    std::rethrow_exception(error);
+  } catch (const std::exception& e) {
+    return code == kExitInternal ? std::string("teleopd: internal error: ") + e.what() : e.what();
+  } catch (...) {
+    return "teleopd: internal error: unknown exception";
+  }
+}
+
 int report_fatal(const std::exception_ptr& error, std::ostream& err) noexcept {
   try {
-    try {
-      std::rethrow_exception(error);
-    } catch (const ConfigError& e) {
-      err << e.what() << '\n';
-      return kExitUsage;
-    } catch (const hw::HardwareError& e) {
-      err << e.what() << '\n';
-      return kExitHardware;
-    } catch (const std::exception& e) {
-      err << "teleopd: internal error: " << e.what() << '\n';
-      return kExitInternal;
-    } catch (...) {
-      err << "teleopd: internal error: unknown exception\n";
-      return kExitInternal;
-    }
-  } catch (...) {
-    return kExitInternal;  // the stream itself failed
+    err << what_of(error) << '\n';
+  } catch (...) {  // the stream itself failed
   }
+  return exit_code_of(error);
 }
 
 }  // namespace teleop::app

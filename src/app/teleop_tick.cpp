@@ -36,6 +36,9 @@ bool fault_of(core::ControllerStatus status, FaultKind& kind) noexcept {
     case ControllerStatus::kInvalidGoal:
       kind = FaultKind::kInvalidGoal;
       return true;
+    case ControllerStatus::kInvalidImpedance:
+      kind = FaultKind::kInvalidImpedance;
+      return true;
     case ControllerStatus::kOk:
     case ControllerStatus::kHolding:
     case ControllerStatus::kHoming:

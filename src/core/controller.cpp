@@ -210,6 +210,7 @@ ControllerStatus Controller::update(const ControllerInput& input,
   WrenchFilterOutput wrench_out;
   wrench_.update(wrench_in, wrench_out);
   output.tool_W = wrench_out.tool_W;
+  output.unfiltered_force_N = wrench_out.unfiltered_force_N;
   output.wrench_status = wrench_out.status;
 
   if (!has_goal_) {

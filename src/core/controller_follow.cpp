@@ -62,6 +62,9 @@ ControllerStatus Controller::actuate(const ControllerInput& input, ControllerOut
   ImpedanceOutput imp;
   if (params_.impedance_enabled) impedance_.update(base_w, imp);
   output.impedance = imp.displacement;
+  // Parameters that cannot be discretised are refused where they are set; a non-finite X_f that
+  // still comes is its own fault (holding the last goal), not an IK failure of a NaN target.
+  if (!imp.displacement.allFinite()) return ControllerStatus::kInvalidImpedance;
 
   // Eq. 10: X_a = X_s + X_c + X_f (the rotational X_f turns the target about tool0).
   Eigen::Isometry3d x_a = x_s;
@@ -78,7 +81,10 @@ ControllerStatus Controller::actuate(const ControllerInput& input, ControllerOut
   output.base_T_tool_actuated = x_a;
   actuated_last_ = x_a;
 
-  const SafetyCause cause = safety_.check_wrench(base_w.head<3>(), imp.displacement.head<3>());
+  // The force limit acts on the unfiltered force (a norm: the frame does not matter), so that no
+  // cutoff or deadband can hide a contact; the oscillation detectors watch the force X_f follows.
+  const SafetyCause cause =
+      safety_.check_wrench(output.unfiltered_force_N, base_w.head<3>(), imp.displacement.head<3>());
   if (cause != SafetyCause::kNone) return status_of(cause);
 
   // Seed with the last reference, not the measurement (the measured joints lag by the cable's

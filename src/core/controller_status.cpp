@@ -36,6 +36,8 @@ const char* to_string(ControllerStatus status) noexcept {
       return "jogged";
     case ControllerStatus::kInvalidGoal:
       return to_string(SafetyCause::kInvalidGoal);
+    case ControllerStatus::kInvalidImpedance:
+      return "invalid_impedance";
   }
   return "unknown";
 }

@@ -1,8 +1,11 @@
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <unsupported/Eigen/MatrixFunctions>
+
+#include <Eigen/Eigenvalues>
 
 #include <teleop/core/impedance_filter.hpp>
 #include <teleop/core/parameter_error.hpp>
@@ -24,6 +27,26 @@ ImpedanceStep impedance_step(double mass, double damping, double stiffness, doub
   return s;
 }
 
+namespace {
+
+// A step that keeps X_f finite and does not grow it by itself: Φ and Γ finite and Φ's eigenvalues
+// inside the unit circle, as the exact step of M > 0, D ≥ 0, K ≥ 0 has them (on it for D = 0;
+// the margin is the exponential's rounding). Extreme ratios (M = 1e-300 with K = 1e10) overflow
+// the exponential to NaN: X_f would be NaN from the first tick in contact.
+bool discretised(const ImpedanceStep& step) {
+  if (!step.phi.allFinite() || !step.gamma.allFinite()) return false;
+  constexpr double kRoundingMargin = 1e-9;
+  return step.phi.eigenvalues().cwiseAbs().maxCoeff() <= 1.0 + kRoundingMargin;
+}
+
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+}  // namespace
+
 std::array<ImpedanceStep, 6> impedance_steps(const ImpedanceParams& params, double dt_s) {
   std::array<ImpedanceStep, 6> steps{};
   for (int i = 0; i < 6; ++i) {
@@ -39,7 +62,15 @@ std::array<ImpedanceStep, 6> impedance_steps(const ImpedanceParams& params, doub
       throw ParameterError(bad,
                            "impedance axis " + std::to_string(i) + ": needs M > 0, D ≥ 0, K ≥ 0");
     }
-    steps[static_cast<std::size_t>(i)] = impedance_step(m, d, k, dt_s);
+    const ImpedanceStep step = impedance_step(m, d, k, dt_s);
+    if (!discretised(step)) {
+      throw ParameterError("impedance.mass", "impedance axis " + std::to_string(i) +
+                                                 ": M = " + number(m) + ", D = " + number(d) +
+                                                 ", K = " + number(k) + " at Δt = " + number(dt_s) +
+                                                 " s cannot be discretised (K/M, D/M or 1/M out "
+                                                 "of range): raise M or lower K and D");
+    }
+    steps[static_cast<std::size_t>(i)] = step;
   }
   return steps;
 }

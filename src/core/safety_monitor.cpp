@@ -63,7 +63,8 @@ bool SafetyMonitor::master_stale(double time_s, double stamp_s, bool valid) cons
   return !valid || !(time_s - stamp_s <= params_.master_timeout_s);
 }
 
-SafetyCause SafetyMonitor::check_wrench(const Eigen::Vector3d& force_N,
+SafetyCause SafetyMonitor::check_wrench(const Eigen::Vector3d& limit_force_N,
+                                        const Eigen::Vector3d& force_N,
                                         const Eigen::Vector3d& displacement_m) noexcept {
   if (params_.oscillation_enabled) {
     // Every detector sees every tick, so none misses the start of an oscillation.
@@ -75,7 +76,7 @@ SafetyCause SafetyMonitor::check_wrench(const Eigen::Vector3d& force_N,
     if (oscillating) return SafetyCause::kOscillation;
   }
   // NaN counts as over the limit: a force that cannot be read cannot be trusted.
-  over_force_ = force_N.norm() <= params_.force_limit_N ? 0 : over_force_ + 1;
+  over_force_ = limit_force_N.norm() <= params_.force_limit_N ? 0 : over_force_ + 1;
   return over_force_ >= params_.force_limit_ticks ? SafetyCause::kForceLimit : SafetyCause::kNone;
 }
 

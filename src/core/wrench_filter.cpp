@@ -42,6 +42,7 @@ void WrenchFilter::start_tare() noexcept {
   filtered_.setZero();
   taken_ = 0;
   last_ = Wrench{};
+  last_unfiltered_N_.setZero();
   status_ = params_.tare_samples > 0 ? WrenchStatus::kTaring : WrenchStatus::kOk;
 }
 
@@ -69,6 +70,7 @@ void WrenchFilter::update(const WrenchFilterInput& input, WrenchFilterOutput& ou
     const bool broken = status_ != WrenchStatus::kIdle && input.fresh;
     output.status = broken ? WrenchStatus::kInvalid : status_;
     output.tool_W = last_;
+    output.unfiltered_force_N = last_unfiltered_N_;
     return;
   }
   const Vector6d unloaded = raw - gravity_wrench(input.base_R_sensor);
@@ -80,12 +82,16 @@ void WrenchFilter::update(const WrenchFilterInput& input, WrenchFilterOutput& ou
     }
     output.status = WrenchStatus::kTaring;
     output.tool_W = last_;
+    output.unfiltered_force_N = last_unfiltered_N_;
     return;
   }
-  filtered_ += alpha_ * (to_tool(unloaded - bias_) - filtered_);
+  const Vector6d tool = to_tool(unloaded - bias_);
+  last_unfiltered_N_ = tool.head<3>();
+  filtered_ += alpha_ * (tool - filtered_);
   last_.force_N = deadband(filtered_.head<3>(), params_.force_deadband_N);
   last_.torque_Nm = deadband(filtered_.tail<3>(), params_.torque_deadband_Nm);
   output.tool_W = last_;
+  output.unfiltered_force_N = last_unfiltered_N_;
   output.status = WrenchStatus::kOk;
 }
 

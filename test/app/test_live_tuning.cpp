@@ -150,5 +150,93 @@ TEST_F(CommandsTest, ReloadAppliesTheFilesLiveKeysAndNamesTheOthers) {
   EXPECT_EQ(tick_->published_state(), State::kFollowing);
 }
 
+// Ticks in which a force over the limit must have latched force_limit: its 10 ticks in a row, with
+// room for the command's tick boundary.
+constexpr std::uint64_t kForceLimitTicks = 500;
+
+// The kind of the last fault latched, "" for none (read as any thread may).
+std::string last_fault(const TeleopTick& tick) {
+  return tick.published_faults() > 0 ? to_string(tick.published_fault()) : "";
+}
+
+// A live deadband or corner frequency changes the force X_f follows, never the one the force limit
+// sees: main's code let a 1000 N deadband or a 1e-9 Hz corner hide the encoder's 0.5 N push from
+// a 0.2 N limit, while the limit itself could only be lowered.
+TEST_F(CommandsTest, NoLiveFilterSettingHidesTheForceLimit) {
+  start(/*autostart=*/true);
+  ASSERT_TRUE(wait_for_state(State::kFollowing));
+  ASSERT_TRUE(send(CommandKind::kSet, "wrench.force_deadband_N", "1000").accepted);
+  run_ticks(100);
+  ASSERT_TRUE(send(CommandKind::kSet, "safety.force_limit_N", "0.2").accepted);
+  EXPECT_TRUE(wait_for_state(State::kFault, kForceLimitTicks)) << "the deadband hid the contact";
+  EXPECT_EQ(last_fault(*tick_), "force_limit");
+
+  // Following again with the deadband back and a corner that freezes the filter at zero (start
+  // re-tares, which zeroes it).
+  if (tick_->published_state() == State::kFault) {
+    ASSERT_TRUE(send(CommandKind::kClearFault).accepted);
+  }
+  ASSERT_TRUE(send(CommandKind::kSet, "wrench.force_deadband_N", "0.1").accepted);
+  ASSERT_TRUE(send(CommandKind::kSet, "wrench.cutoff_hz", "1e-9").accepted);
+  const std::size_t faults_before = tick_->published_faults();
+  ASSERT_TRUE(send(CommandKind::kStart).accepted);
+  EXPECT_TRUE(wait_for_state(State::kFault, kForceLimitTicks)) << "the corner hid the contact";
+  EXPECT_EQ(tick_->published_faults(), faults_before + 1);
+  EXPECT_EQ(last_fault(*tick_), "force_limit");
+}
+
+// M = 1e-300 with K = 1e10 has no discrete step (e^{AΔt} overflows): main's code took it and X_f
+// went NaN on the next tick, faulting ik_failed. The set is refused naming the key, and nothing
+// changes.
+TEST_F(CommandsTest, SetRefusesAnImpedanceThatCannotBeDiscretised) {
+  start(/*autostart=*/true);
+  ASSERT_TRUE(wait_for_state(State::kFollowing));
+  ASSERT_TRUE(send(CommandKind::kSet, "impedance.stiffness", "[1e10, 1e10, 1e10, 1e10, 1e10, 1e10]")
+                  .accepted);
+  const io::CommandReply r =
+      send(CommandKind::kSet, "impedance.mass", "[1e-300, 1e-300, 1e-300, 1e-300, 1e-300, 1e-300]");
+  EXPECT_FALSE(r.accepted);
+  EXPECT_TRUE(r.message.starts_with("set: impedance.mass: ")) << r.message;
+  EXPECT_NE(r.message.find("cannot be discretised"), std::string::npos) << r.message;
+  EXPECT_EQ(send(CommandKind::kGet, "impedance.mass").value,
+            "[0.8258, 0.8258, 0.8258, 0.8258, 0.8258, 0.8258]");
+  run_ticks(200);
+  EXPECT_EQ(tick_->published_state(), State::kFollowing);
+  EXPECT_EQ(last_fault(*tick_), "");
+}
+
+// A limit lowered live stays lowered through a reload whose file would raise it again; the
+// file's other live keys are applied all the same (main's code refused the whole reload).
+TEST_F(CommandsTest, ReloadKeepsALiveLoweredForceLimitAndAppliesTheRest) {
+  start(/*autostart=*/true);
+  ASSERT_TRUE(wait_for_state(State::kFollowing));
+  ASSERT_TRUE(send(CommandKind::kSet, "safety.force_limit_N", "5").accepted);
+  write_config(commands_config_yaml(/*autostart=*/true, "700"));  // the file's limit: 15 N
+  io::CommandReply r = send(CommandKind::kReload);
+  ASSERT_TRUE(r.accepted) << r.message;
+  EXPECT_NE(r.message.find("applied impedance.stiffness"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("kept safety.force_limit_N at 5 N as lowered live (the file's 15 N "
+                           "would raise it while running: restart to take it)"),
+            std::string::npos)
+      << r.message;
+  EXPECT_EQ(send(CommandKind::kGet, "impedance.stiffness").value, "[700, 700, 700, 700, 700, 700]");
+  EXPECT_EQ(send(CommandKind::kGet, "safety.force_limit_N").value, "5");
+  // Nothing else changed in the file: the reload still answers, applying nothing.
+  r = send(CommandKind::kReload);
+  ASSERT_TRUE(r.accepted) << r.message;
+  EXPECT_NE(r.message.find("no live key applied; kept safety.force_limit_N at 5 N"),
+            std::string::npos)
+      << r.message;
+  // A file that tightens further is applied.
+  std::string yaml = commands_config_yaml(/*autostart=*/true, "700");
+  yaml += "safety:\n  force_limit_N: 4\n";
+  write_config(yaml);
+  r = send(CommandKind::kReload);
+  ASSERT_TRUE(r.accepted) << r.message;
+  EXPECT_NE(r.message.find("applied safety.force_limit_N"), std::string::npos) << r.message;
+  EXPECT_EQ(send(CommandKind::kGet, "safety.force_limit_N").value, "4");
+  EXPECT_EQ(tick_->published_state(), State::kFollowing);
+}
+
 }  // namespace
 }  // namespace teleop::app::commands_test

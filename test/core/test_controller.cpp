@@ -220,6 +220,47 @@ TEST(Controller, HoldsWhenTheTargetIsUnreachable) {
   EXPECT_EQ(out.motor_goal_rad, held);
 }
 
+// X_f that is not finite is a fault of its own, holding the last goal: main's code sent the NaN
+// on into the IK and named it ik_failed. Steps this bad are refused where they are set (live and
+// at start-up); the guard is for whatever still gets through, here handed in directly.
+TEST(Controller, ANonFiniteXfIsItsOwnFaultAndHoldsTheLastGoal) {
+  const auto m = asymmetric();
+  auto p = sine_params(m);
+  p.impedance_enabled = true;
+  p.wrench.tare_samples = 0;
+  p.wrench.cutoff_hz = 0.0;
+  Controller c(m, p);
+  const Transmission tr(p.transmission);
+  const JointVector gamma0 = tr.motor_from_joint(p.home_q_rad);
+  c.hold(gamma0);
+  c.follow();
+  ControllerInput in;
+  in.motor_position_rad = gamma0;
+  in.sensor_W.force_N = Eigen::Vector3d(0.0, 0.0, 1.0);
+  in.wrench_fresh = true;
+  ControllerOutput out;
+  at_time(sine(), 0.0, in);
+  ASSERT_EQ(c.update(in, out), ControllerStatus::kOk);
+  JointVector held = out.motor_goal_rad;
+
+  LiveGains gains;
+  gains.impedance = p.impedance;
+  gains.impedance_steps = impedance_steps(p.impedance, kDt);
+  gains.impedance_steps[2].phi(1, 0) = std::numeric_limits<double>::quiet_NaN();
+  gains.wrench_cutoff_hz = 0.0;
+  c.retune(gains);
+  at_time(sine(), kDt, in);
+  ControllerStatus status = c.update(in, out);  // the NaN reaches the velocity
+  if (status == ControllerStatus::kOk) {
+    held = out.motor_goal_rad;
+    at_time(sine(), 2 * kDt, in);
+    status = c.update(in, out);  // and X_f
+  }
+  EXPECT_STREQ(to_string(status), "invalid_impedance");
+  EXPECT_EQ(out.motor_goal_rad, held);
+  EXPECT_TRUE(out.motor_goal_rad.allFinite());
+}
+
 TEST(Controller, SameInputsGiveTheSameBits) {
   const auto m = asymmetric();
   const auto p = sine_params(m);

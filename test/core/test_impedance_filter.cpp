@@ -1,11 +1,14 @@
+#include <array>
 #include <cmath>
 #include <random>
 #include <stdexcept>
+#include <string>
 
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
 #include <teleop/core/impedance_filter.hpp>
+#include <teleop/core/parameter_error.hpp>
 
 namespace teleop::core {
 namespace {
@@ -125,6 +128,61 @@ TEST(ImpedanceFilter, RefusesNonPhysicalParametersAtSetUp) {
   EXPECT_THROW(ImpedanceFilter(one_axis(0.0, 1.0, 1.0), kDt), std::invalid_argument);
   EXPECT_THROW(ImpedanceFilter(one_axis(1.0, -1.0, 1.0), kDt), std::invalid_argument);
   EXPECT_THROW(ImpedanceFilter(one_axis(1.0, 1.0, std::nan("")), kDt), std::invalid_argument);
+}
+
+// Issue 18's live set: M = 1e-300 with K = 1e10 overflows −K/M, and e^{AΔt} is NaN. Main's code
+// took it (X_f NaN on the next tick); it is refused naming impedance.mass.
+TEST(ImpedanceFilter, RefusesParametersWithoutAFiniteStep) {
+  try {
+    (void)impedance_steps(one_axis(1e-300, 1000.0, 1e10), kDt);
+    ADD_FAILURE() << "M = 1e-300, K = 1e10 accepted";
+  } catch (const ParameterError& e) {
+    EXPECT_EQ(e.parameter(), "impedance.mass");
+    EXPECT_NE(std::string(e.what()).find("cannot be discretised"), std::string::npos) << e.what();
+  }
+}
+
+// Seeded M, D, K over double's whole range (log-uniform, D and K also 0): either refused at
+// set-up naming impedance.mass, or X_f and its speed stay finite and within the bound under any
+// force, tick after tick. Main's code let most extreme ratios through to a NaN X_f.
+TEST(ImpedanceFilter, EveryAcceptedStepKeepsXfFinite) {
+  std::mt19937_64 rng(18);
+  std::uniform_real_distribution<double> exponent(-300.0, 300.0);
+  std::uniform_real_distribution<double> force(-50.0, 50.0);
+  std::bernoulli_distribution zero(0.1);
+  const auto draw = [&](bool may_be_zero) {
+    return may_be_zero && zero(rng) ? 0.0 : std::pow(10.0, exponent(rng));
+  };
+  int refused = 0;
+  int accepted = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const double m = draw(false);
+    const double d = draw(true);
+    const double k = draw(true);
+    ImpedanceParams p = one_axis(m, d, k);
+    std::array<ImpedanceStep, 6> steps{};
+    try {
+      steps = impedance_steps(p, kDt);
+    } catch (const ParameterError& e) {
+      EXPECT_EQ(e.parameter(), "impedance.mass") << m << " " << d << " " << k;
+      ++refused;
+      continue;
+    }
+    ++accepted;
+    ImpedanceFilter f(one_axis(1.0, 1.0, 1.0), kDt);
+    f.retune(p, steps);
+    ImpedanceOutput out;
+    for (int n = 0; n < 200; ++n) {
+      f.update((Vector6d() << force(rng), 0, 0, 0, 0, 0).finished(), out);
+      ASSERT_TRUE(out.displacement.allFinite() && out.velocity.allFinite())
+          << "M " << m << " D " << d << " K " << k << " tick " << n;
+      ASSERT_LE(std::abs(out.displacement[0]), p.max_displacement_m);
+    }
+  }
+  RecordProperty("refused", refused);
+  RecordProperty("accepted", accepted);
+  EXPECT_GT(accepted, 0);
+  EXPECT_GT(refused, 0);
 }
 
 }  // namespace

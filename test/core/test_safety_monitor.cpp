@@ -95,17 +95,33 @@ TEST(SafetyMonitor, ForceLimitNeedsItsTicksInARow) {
   SafetyMonitor s(p, limits(), kDt);
   const Eigen::Vector3d over(0.0, 0.0, 10.5);
   for (int k = 0; k < 4; ++k)
-    EXPECT_EQ(s.check_wrench(over, Eigen::Vector3d::Zero()), SafetyCause::kNone);
-  EXPECT_EQ(s.check_wrench(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()), SafetyCause::kNone);
+    EXPECT_EQ(s.check_wrench(over, over, Eigen::Vector3d::Zero()), SafetyCause::kNone);
+  EXPECT_EQ(
+      s.check_wrench(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()),
+      SafetyCause::kNone);
   for (int k = 0; k < 4; ++k)
-    EXPECT_EQ(s.check_wrench(over, Eigen::Vector3d::Zero()), SafetyCause::kNone);
-  EXPECT_EQ(s.check_wrench(over, Eigen::Vector3d::Zero()), SafetyCause::kForceLimit);
+    EXPECT_EQ(s.check_wrench(over, over, Eigen::Vector3d::Zero()), SafetyCause::kNone);
+  EXPECT_EQ(s.check_wrench(over, over, Eigen::Vector3d::Zero()), SafetyCause::kForceLimit);
   // A force that cannot be read counts as over the limit.
   s.reset(JointVector::Zero());
   const Eigen::Vector3d nan(std::nan(""), 0.0, 0.0);
   for (int k = 0; k < 4; ++k)
-    EXPECT_EQ(s.check_wrench(nan, Eigen::Vector3d::Zero()), SafetyCause::kNone);
-  EXPECT_EQ(s.check_wrench(nan, Eigen::Vector3d::Zero()), SafetyCause::kForceLimit);
+    EXPECT_EQ(s.check_wrench(nan, nan, Eigen::Vector3d::Zero()), SafetyCause::kNone);
+  EXPECT_EQ(s.check_wrench(nan, nan, Eigen::Vector3d::Zero()), SafetyCause::kForceLimit);
+}
+
+// The limit acts on the unfiltered force alone: a filtered force held at zero (a deadband, a
+// low corner) does not hide a contact, and a filtered force over the limit is not the limit's.
+TEST(SafetyMonitor, ForceLimitActsOnTheUnfilteredForce) {
+  SafetyParams p;
+  p.force_limit_N = 10.0;
+  p.force_limit_ticks = 3;
+  SafetyMonitor s(p, limits(), kDt);
+  const Eigen::Vector3d over(0.0, 10.5, 0.0);
+  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+  for (int k = 0; k < 100; ++k) ASSERT_EQ(s.check_wrench(zero, over, zero), SafetyCause::kNone);
+  for (int k = 0; k < 2; ++k) EXPECT_EQ(s.check_wrench(over, zero, zero), SafetyCause::kNone);
+  EXPECT_EQ(s.check_wrench(over, zero, zero), SafetyCause::kForceLimit);
 }
 
 TEST(SafetyMonitor, AGrowingForceOscillationFaultsBeforeTheForceLimit) {
@@ -118,8 +134,8 @@ TEST(SafetyMonitor, AGrowingForceOscillationFaultsBeforeTheForceLimit) {
     const double t = k * kDt;
     // 0.5 N at 3 Hz doubling every second: it would pass 15 N after about 5 s.
     force_at_fault = 0.5 * std::pow(2.0, t) * std::sin(2.0 * std::numbers::pi * 3.0 * t);
-    cause =
-        s.check_wrench(Eigen::Vector3d(0.0, 0.0, 2.0 + force_at_fault), Eigen::Vector3d::Zero());
+    const Eigen::Vector3d f(0.0, 0.0, 2.0 + force_at_fault);
+    cause = s.check_wrench(f, f, Eigen::Vector3d::Zero());
   }
   EXPECT_EQ(cause, SafetyCause::kOscillation);
   EXPECT_LT(std::abs(force_at_fault) + 2.0, p.force_limit_N);

@@ -149,5 +149,43 @@ TEST(WrenchFilter, ABrokenReadingIsFlaggedAndHoldsTheLastValue) {
   EXPECT_EQ(out.tool_W.force_N.x(), 1.0);
 }
 
+// The force the safety limit sees is the tared force at tool0 before the low-pass and the
+// deadband, whatever they are set to (seeded readings, orientations and settings, retuned live):
+// the same as a filter with neither gives.
+TEST(WrenchFilter, TheUnfilteredForceIgnoresTheLowPassAndTheDeadband) {
+  std::mt19937_64 rng(18);
+  std::uniform_real_distribution<double> f(-40.0, 40.0);
+  std::uniform_real_distribution<double> exponent(-9.0, 3.0);
+  WrenchFilterParams p = plain();
+  p.tool_mass_kg = 0.3;
+  p.sensor_p_com_m = Eigen::Vector3d(0.0, 0.01, 0.05);
+  p.tool_T_sensor.translation() = Eigen::Vector3d(0.0, 0.0, 0.04);
+  WrenchFilter reference(p, kDt);  // no corner, no deadband
+  p.cutoff_hz = 20.0;
+  p.force_deadband_N = 1000.0;
+  WrenchFilter filter(p, kDt);
+  reference.start_tare();
+  filter.start_tare();
+  WrenchFilterOutput want;
+  WrenchFilterOutput got;
+  for (int k = 0; k < 2000; ++k) {
+    if (k % 100 == 50) filter.retune(std::pow(10.0, exponent(rng)), 1000.0, 1.0, kDt);
+    const WrenchFilterInput in = reading(Eigen::Vector3d(f(rng), f(rng), f(rng)),
+                                         Eigen::Vector3d::Zero(), random_rotation(rng));
+    reference.update(in, want);
+    filter.update(in, got);
+    // The reference's unit-gain low-pass, a + (b − a), rounds: tens of N to rounding.
+    ASSERT_NEAR((got.unfiltered_force_N - want.tool_W.force_N).norm(), 0.0, 100.0 * kTol) << k;
+    if (k >= p.tare_samples) {
+      ASSERT_EQ(got.tool_W.force_N, Eigen::Vector3d::Zero()) << k;
+    }
+  }
+  // A missing reading holds it, as the filtered force is held.
+  WrenchFilterInput stale;
+  const Eigen::Vector3d last = got.unfiltered_force_N;
+  filter.update(stale, got);
+  EXPECT_EQ(got.unfiltered_force_N, last);
+}
+
 }  // namespace
 }  // namespace teleop::core

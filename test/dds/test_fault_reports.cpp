@@ -80,6 +80,9 @@ TEST_F(FaultReportTest, AnOverloadOnId2IsNamedTheSameEverywhereTheFaultShows) {
   const e2e::RunResult status = teleopctl({"status", "--once"});
   EXPECT_EQ(status.exit_code, 0) << status.err;
   EXPECT_NE(status.out.find("faults 1 (" + text + ")"), std::string::npos) << status.out;
+  // The reference master sends no rejection count: the line has no label without a value.
+  EXPECT_EQ(status.out.find("rejected  "), std::string::npos) << status.out;
+  EXPECT_NE(status.out.find("s | force "), std::string::npos) << status.out;
 
   daemon->signal(SIGINT);  // as systemctl stop does: the run still ends in the standing fault
   const e2e::RunResult r = daemon->wait(30.0);

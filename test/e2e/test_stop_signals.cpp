@@ -1,10 +1,14 @@
 // Every signal that would end teleopd runs its stop sequence, through the built binary: the exit
 // code, a complete summary JSON naming the signal, and a log of whole rows, one per tick.
 
+#include <algorithm>
+#include <chrono>
 #include <csignal>
 #include <filesystem>
 #include <memory>
+#include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -50,6 +54,30 @@ std::vector<Sent> stop_signals() {
   return all;
 }
 
+constexpr const char* kFaultState = "3";  // the state column's value for fault (telemetry.md)
+
+// Whether a whole row of the log (being written: a cut last row is left out) has the state given.
+bool logged_state(const std::string& csv_path, const std::string& state) {
+  const std::string csv = read_file(csv_path);
+  const auto fields = [](const std::string& line) {
+    std::vector<std::string> f;
+    std::istringstream in(line);
+    for (std::string cell; std::getline(in, cell, ',');) f.push_back(cell);
+    return f;
+  };
+  std::size_t end = csv.find('\n');
+  if (end == std::string::npos) return false;
+  const std::vector<std::string> names = fields(csv.substr(0, end));
+  const auto column =
+      static_cast<std::size_t>(std::find(names.begin(), names.end(), "state") - names.begin());
+  for (std::size_t start = end + 1; (end = csv.find('\n', start)) != std::string::npos;
+       start = end + 1) {
+    const std::vector<std::string> row = fields(csv.substr(start, end - start));
+    if (column < row.size() && row[column] == state) return true;
+  }
+  return false;
+}
+
 class StopSignals : public ::testing::Test {
  protected:
   void SetUp() override { dir_ = make_temp_dir(); }
@@ -87,6 +115,40 @@ TEST_F(StopSignals, EachStopSignalEndsTheRunWithTheStopSequence) {
     expect_log_accounts_for_every_tick(s, file(sent[i].name + ".csv"));
     EXPECT_NE(r.out.find("stopped by " + sent[i].name), std::string::npos) << r.out;
   }
+}
+
+// A supervisor (systemd, a script) reads the exit code: a fault latched before the stop signal
+// must show there and in the summary, not the success of a clean stop. The encoder's push
+// (about 0.5 N) over a force limit of 0.2 N latches force_limit once following begins.
+TEST_F(StopSignals, AFaultLatchedBeforeSigtermEndsTheRunInThatFault) {
+  std::vector<std::string> args = run_args("fault", "0");
+  for (const char* set : {"safety.force_limit_N=0.2", "wrench.tare_samples=0",
+                          "hardware.plant.environment.kind=linear_encoder",
+                          "hardware.plant.environment.axis=[0, 0, -1]",
+                          "hardware.plant.environment.stiffness_N_per_m=100",
+                          "hardware.plant.environment.preload_N=1.5", "reference.waveform=hold"}) {
+    args.emplace_back("--set");
+    args.emplace_back(set);
+  }
+  Process run(args);
+  // The fault latches a few ticks after following begins: wait until the log shows it.
+  bool faulted = false;
+  for (int i = 0; i < 3000 && !faulted; ++i) {
+    faulted = logged_state(file("fault.csv"), kFaultState);
+    if (!faulted) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ASSERT_TRUE(faulted) << "no fault in the log";
+  run.signal(SIGTERM);
+  const RunResult r = run.wait(30.0);
+  ASSERT_FALSE(r.timed_out);
+  EXPECT_EQ(r.exit_code, 4) << r.out << r.err;
+  const Json s = parse_summary(file("fault.json"));
+  EXPECT_EQ(s["exit_code"].number, 4.0);
+  EXPECT_EQ(s["stop_signal"].text, "SIGTERM");
+  ASSERT_EQ(s["faults"].items.size(), 1U) << r.out;
+  EXPECT_EQ(s["faults"].items[0].text.rfind("force_limit", 0), 0U) << r.out;
+  EXPECT_EQ(s["state"].text, "fault") << r.out;
+  expect_log_accounts_for_every_tick(s, file("fault.csv"));
 }
 
 // SIGPIPE and SIGXFSZ are ignored: the write they report fails with EPIPE or EFBIG instead, and

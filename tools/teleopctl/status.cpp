@@ -9,6 +9,14 @@
 namespace teleop::tools {
 namespace {
 
+// "label value unit" for a key the daemon sends; "" for one it does not (the master's counts
+// come only with a DDS master), so the line never shows a label without its value.
+std::string part(const io::dds::DiagnosticsSnapshot& s, const char* separator, const char* label,
+                 const char* key, const char* unit = "") {
+  const std::string v = s.value(key);
+  return v.empty() ? std::string() : std::string(separator) + label + " " + v + unit;
+}
+
 std::string line(const io::dds::DiagnosticsSnapshot& s) {
   // The last fault's whole text (motor, bits, since when) where the daemon sends it.
   std::string faults = s.value("fault_count");
@@ -17,8 +25,9 @@ std::string line(const io::dds::DiagnosticsSnapshot& s) {
   if (!last.empty()) faults += " (" + last + ")";
   return "state " + s.message + " | faults " + faults + " | tick " + s.value("tick_compute_us") +
          " us, overruns " + s.value("overruns") + " | master age " + s.value("master_age_s") +
-         " s, rejected " + s.value("master_rejected") + " | force " + s.value("force_N") +
-         " N | reduced speed " + s.value("reduced_speed");
+         " s" + part(s, ", ", "rejected", "master_rejected") +
+         part(s, " | ", "force", "force_N", " N") +
+         part(s, " | ", "reduced speed", "reduced_speed");
 }
 
 }  // namespace

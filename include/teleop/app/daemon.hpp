@@ -3,7 +3,8 @@
 //   Daemon(cli, config)  validate() (validate.hpp), builds the controller and the hardware and
 //   starts it,
 //                        opens the log and the summary file (errors: ConfigError → 2,
-//                        hw::HardwareError → 3);
+//                        hw::HardwareError → 3; a refusal once the summary file is open
+//                        writes it as start_refusal_json());
 //   run()                the loop, until --duration, a signal, or a fault under --fast;
 //   finish()             hold, torque off where configured, flush the log, print the summary,
 //                        and return the exit code (0; 4 when the run ended in a fault; 5 when an
@@ -67,6 +68,9 @@ class Daemon {
  private:
   /// The joint-space run's scoring (summary section joint_tracking), fed by the log's writer.
   io::TelemetryLog::Observer joint_tracking_observer(const Config& c);
+  void start_devices();
+  /// The summary file, once opened, says why the start was refused (never left empty).
+  void refuse_start(const std::exception_ptr& error) noexcept;
   void make_commands();
   void watch_reload_requests(const std::stop_token& stop);
   void start_dds_node();
@@ -105,5 +109,8 @@ class Daemon {
 
 /// The catch-all of main(): prints one line for the exception on err, returns the exit code.
 [[nodiscard]] int report_fatal(const std::exception_ptr& error, std::ostream& err) noexcept;
+/// The exit code report_fatal() returns for it, and its message (without printing either).
+[[nodiscard]] int exit_code_of(const std::exception_ptr& error) noexcept;
+[[nodiscard]] std::string what_of(const std::exception_ptr& error);
 
 }  // namespace teleop::app

@@ -28,6 +28,7 @@ enum class FaultKind : std::uint8_t {
   kInvalidGoal,         ///< safety: a non-finite goal
   kMotorAlert,          ///< a motor raised its alert: hardware error bits, torque off
   kFtStatus,            ///< the F/T's status word reports an error
+  kInvalidImpedance,    ///< controller: X_f not finite
 };
 
 /// One fault as the loop latched it: fixed size, filled without allocating.
@@ -57,7 +58,7 @@ struct FaultInfo {
 
 /// Every kind, in enum order.
 [[nodiscard]] std::span<const FaultInfo> fault_table() noexcept;
-inline constexpr std::size_t kFaultKindCount = 13;
+inline constexpr std::size_t kFaultKindCount = 14;
 
 [[nodiscard]] const char* to_string(FaultKind kind) noexcept;
 

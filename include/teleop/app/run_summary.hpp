@@ -58,6 +58,9 @@ struct RunSummary {
 };
 
 [[nodiscard]] std::string to_json(const RunSummary& summary);
+/// The summary JSON of a run refused before its first tick (exit 2 or 3 once --summary-json was
+/// opened): {"state": "start_refused", "exit_code": 3, "error": "<stderr's line>", "ticks": 0}.
+[[nodiscard]] std::string start_refusal_json(int exit_code, const std::string& error);
 [[nodiscard]] std::string to_text(const RunSummary& summary);
 
 }  // namespace teleop::app

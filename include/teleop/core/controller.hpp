@@ -119,6 +119,8 @@ struct ControllerOutput {
   Vector6d impedance{Vector6d::Zero()};  ///< X_f in base_link [m × 3, rad × 3]
   Eigen::Isometry3d base_T_tool_actuated{Eigen::Isometry3d::Identity()};  ///< X_a, to the IK
   Wrench tool_W{};  ///< filtered wrench at tool0, in tool0 [N, N·m]
+  /// The force at tool0 before the low-pass and deadband [N]: the force limit's (WrenchFilter).
+  Eigen::Vector3d unfiltered_force_N{Eigen::Vector3d::Zero()};
   WrenchStatus wrench_status{WrenchStatus::kIdle};  ///< the wrench filter's state
   double reference_m{0.0};        ///< X_s − contact zero along tracking_axis [m]
   std::uint8_t mapping_flags{0};  ///< MappingFlag bits

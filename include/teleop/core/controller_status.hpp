@@ -25,6 +25,7 @@ enum class ControllerStatus : std::uint8_t {
   kInvalidGoal,         ///< fault: a non-finite goal
   kJogging,             ///< jog: the goal is this tick's sample of the jog
   kJogged,              ///< jog: the move has arrived at its target
+  kInvalidImpedance,    ///< fault: X_f not finite (the impedance's state is lost)
 };
 
 [[nodiscard]] const char* to_string(ControllerStatus status) noexcept;

@@ -45,7 +45,8 @@ struct ImpedanceOutput {
 
 /// Φ and Γ of every enabled axis (disabled axes: identity, zero). Throws ParameterError (a
 /// std::invalid_argument naming impedance.mass, .damping or .stiffness) for M ≤ 0, D < 0 or
-/// K < 0 on an enabled axis.
+/// K < 0 on an enabled axis, and (naming impedance.mass) for M, D, K whose step is not finite or
+/// would grow X_f (ratios beyond double's range, such as M = 1e-300 with K = 1e10).
 [[nodiscard]] std::array<ImpedanceStep, 6> impedance_steps(const ImpedanceParams& params,
                                                            double dt_s);
 

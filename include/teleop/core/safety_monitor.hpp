@@ -14,7 +14,7 @@ namespace teleop::core {
 
 enum class SafetyCause : std::uint8_t {
   kNone,                ///< nothing wrong
-  kForceLimit,          ///< |F| above force_limit_N for force_limit_ticks ticks in a row
+  kForceLimit,          ///< unfiltered |F| above force_limit_N for force_limit_ticks in a row
   kOscillation,         ///< a fast oscillation of X_f or F that does not die out
   kJointPositionLimit,  ///< a joint target outside the URDF's limits
   kJointVelocityLimit,  ///< a joint target moving faster than the URDF's velocity limit
@@ -50,8 +50,11 @@ class SafetyMonitor {
 
   /// True when the master's newest sample is too old (or none has come) at time t.
   [[nodiscard]] bool master_stale(double time_s, double stamp_s, bool valid) const noexcept;
-  /// The force at tool0 [N] and X_f (translation [m]) of this tick.
-  [[nodiscard]] SafetyCause check_wrench(const Eigen::Vector3d& force_N,
+  /// This tick's force for the limit (unfiltered, no deadband: no live key can hide it) [N], the
+  /// filtered force at tool0 the impedance follows [N] and X_f (translation [m]); the
+  /// oscillation detectors watch the last two.
+  [[nodiscard]] SafetyCause check_wrench(const Eigen::Vector3d& limit_force_N,
+                                         const Eigen::Vector3d& force_N,
                                          const Eigen::Vector3d& displacement_m) noexcept;
   /// A joint target and its motor goal; on kNone the target becomes the velocity reference.
   [[nodiscard]] SafetyCause check_goal(const JointVector& q_rad,

@@ -35,7 +35,10 @@ struct WrenchFilterInput {
 };
 
 struct WrenchFilterOutput {
-  Wrench tool_W{};                           ///< filtered wrench at tool0, in tool0 [N, N·m]
+  Wrench tool_W{};  ///< filtered wrench at tool0, in tool0 [N, N·m]
+  /// The same force before the low-pass and the deadband (tared, gravity removed, at tool0, in
+  /// tool0) [N]: what the safety's force limit acts on, so that no filter setting can hide it.
+  Eigen::Vector3d unfiltered_force_N{Eigen::Vector3d::Zero()};
   WrenchStatus status{WrenchStatus::kIdle};  ///< what the output is
 };
 
@@ -68,6 +71,7 @@ class WrenchFilter {
   int taken_{0};
   WrenchStatus status_{WrenchStatus::kIdle};
   Wrench last_{};
+  Eigen::Vector3d last_unfiltered_N_{Eigen::Vector3d::Zero()};
 };
 
 }  // namespace teleop::core
