@@ -16,28 +16,15 @@
 
 #include <gtest/gtest.h>
 
+#include "encoder_contact.hpp"
 #include "output_checks.hpp"
 
 namespace teleop::e2e {
 namespace {
 
-// The tool rests against the simulated linear encoder; no tare, so its push (≈ 0.5 N) is the
-// force and X_f ≈ F/K along z.
+// The tool rests against the simulated linear encoder (encoder_contact.hpp).
 std::string config_yaml(const std::string& rate, const std::string& k) {
-  return "loop:\n  rate_hz: " + rate +
-         "\n  realtime: off\n"
-         "robot:\n  urdf: " TELEOP_SOURCE_DIR
-         "/urdf/dental_asymmetric.urdf\n"
-         "controller:\n  home_q_rad: [0.0, 0.0, 0.0, 0.0, 0.6981317007977318, 0.0]\n"
-         "reference:\n  waveform: hold\n  axis: [0.0, 0.0, -1.0]\n"
-         "wrench:\n  tare_samples: 0\n"
-         "impedance:\n  enabled: true\n  axes: [0, 0, 1, 0, 0, 0]\n"
-         "  damping: [100, 100, 100, 100, 100, 100]\n  stiffness: [" +
-         k + ", " + k + ", " + k + ", " + k + ", " + k + ", " + k +
-         "]\n"
-         "hardware:\n  motors:\n    driver: sim\n  ft:\n    driver: sim\n"
-         "  plant:\n    environment:\n      kind: linear_encoder\n      axis: [0.0, 0.0, -1.0]\n"
-         "      stiffness_N_per_m: 100.0\n      preload_N: 1.5\n";
+  return encoder_contact_yaml(rate, k);
 }
 
 // The imp_z column of every row.

@@ -11,6 +11,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "encoder_contact.hpp"
 #include "output_checks.hpp"
 
 namespace teleop::e2e {
@@ -21,21 +22,9 @@ using ::testing::StartsWith;
 
 const std::string kBenchConfig = std::string(TELEOP_SOURCE_DIR) + "/config/bench.yaml";
 
-// The tool rests against the simulated linear encoder, pushed by its preload from the first tick
-// (no tare): a steady contact force of about 0.5 N, over a force limit of 0.2 N.
+// The encoder's steady push (about 0.5 N) over a force limit of 0.2 N.
 std::string contact_yaml() {
-  return "loop:\n  rate_hz: 1000\n  realtime: off\n"
-         "robot:\n  urdf: " TELEOP_SOURCE_DIR
-         "/urdf/dental_asymmetric.urdf\n"
-         "controller:\n  home_q_rad: [0.0, 0.0, 0.0, 0.0, 0.6981317007977318, 0.0]\n"
-         "reference:\n  waveform: hold\n  axis: [0.0, 0.0, -1.0]\n"
-         "wrench:\n  tare_samples: 0\n"
-         "impedance:\n  enabled: true\n  axes: [0, 0, 1, 0, 0, 0]\n"
-         "  damping: [100, 100, 100, 100, 100, 100]\n"
-         "safety:\n  force_limit_N: 0.2\n"
-         "hardware:\n  motors:\n    driver: sim\n  ft:\n    driver: sim\n"
-         "  plant:\n    environment:\n      kind: linear_encoder\n      axis: [0.0, 0.0, -1.0]\n"
-         "      stiffness_N_per_m: 100.0\n      preload_N: 1.5\n";
+  return encoder_contact_yaml("1000", "1000") + "safety:\n  force_limit_N: 0.2\n";
 }
 
 class SafetyLimits : public ::testing::Test {
