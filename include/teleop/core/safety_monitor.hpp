@@ -41,8 +41,11 @@ class SafetyMonitor {
 
   /// True when the master's newest sample is too old (or none has come) at time t.
   [[nodiscard]] bool master_stale(double time_s, double stamp_s, bool valid) const noexcept;
-  /// The force at tool0 [N] and X_f (translation [m]) of this tick.
-  [[nodiscard]] std::optional<Fault> check_wrench(const Eigen::Vector3d& force_N,
+  /// This tick's force for the limit (unfiltered, no deadband: no live key can hide it) [N], the
+  /// filtered force at tool0 the impedance follows [N] and X_f (translation [m]); the
+  /// oscillation detectors watch the last two.
+  [[nodiscard]] std::optional<Fault> check_wrench(const Eigen::Vector3d& limit_force_N,
+                                                  const Eigen::Vector3d& force_N,
                                                   const Eigen::Vector3d& displacement_m) noexcept;
   /// A joint target and its motor goal; when allowed the target becomes the velocity reference.
   [[nodiscard]] std::optional<Fault> check_goal(const JointVector& q_rad,
