@@ -1,5 +1,6 @@
 # app: typed config, the fixed-rate loop, the state machine, the daemon.
-teleop_library(teleop_app SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+teleop_library(teleop_app SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/config/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/runtime/*.cpp
   PUBLIC teleop_core teleop_model teleop_hw teleop_io teleop_dds Threads::Threads
   PRIVATE yaml-cpp::yaml-cpp CLI11::CLI11)
 target_compile_definitions(teleop_app PRIVATE TELEOP_VERSION="${PROJECT_VERSION}"

@@ -15,9 +15,9 @@
 
 #include <gtest/gtest.h>
 
-#include <teleop/app/daemon.hpp>
-#include <teleop/app/daemon_commands.hpp>
-#include <teleop/app/master_input.hpp>
+#include <teleop/app/runtime/daemon.hpp>
+#include <teleop/app/runtime/daemon_commands.hpp>
+#include <teleop/app/runtime/master_input.hpp>
 
 #include "../support/temp_dir.hpp"
 

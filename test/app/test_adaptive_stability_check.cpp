@@ -7,11 +7,11 @@
 
 #include <gtest/gtest.h>
 
-#include <teleop/app/adaptive_stability_check.hpp>
-#include <teleop/app/config.hpp>
-#include <teleop/app/config_error.hpp>
-#include <teleop/app/master_input.hpp>
-#include <teleop/app/validate.hpp>
+#include <teleop/app/config/adaptive_stability_check.hpp>
+#include <teleop/app/config/config.hpp>
+#include <teleop/app/config/config_error.hpp>
+#include <teleop/app/runtime/master_input.hpp>
+#include <teleop/app/config/validate.hpp>
 
 namespace teleop::app {
 namespace {

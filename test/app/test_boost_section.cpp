@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include <teleop/app/boost_section.hpp>
+#include <teleop/app/report/boost_section.hpp>
 
 namespace teleop::app {
 namespace {

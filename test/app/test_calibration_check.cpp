@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include <teleop/app/calibration_check.hpp>
+#include <teleop/app/config/calibration_check.hpp>
 #include <teleop/hw/motor_ticks.hpp>
 #include <teleop/model/urdf_loader.hpp>
 

@@ -8,8 +8,8 @@
 
 #include <gtest/gtest.h>
 
-#include <teleop/app/config.hpp>
-#include <teleop/app/config_plant.hpp>
+#include <teleop/app/config/config.hpp>
+#include <teleop/app/config/config_plant.hpp>
 #include <teleop/model/urdf_loader.hpp>
 
 #include "../support/compensated_tracking.hpp"

@@ -8,9 +8,9 @@
 
 #include <gtest/gtest.h>
 
-#include <teleop/app/config.hpp>
-#include <teleop/app/master_input.hpp>
-#include <teleop/app/validate.hpp>
+#include <teleop/app/config/config.hpp>
+#include <teleop/app/runtime/master_input.hpp>
+#include <teleop/app/config/validate.hpp>
 
 #include "../support/temp_dir.hpp"
 #include "minimal_config.hpp"

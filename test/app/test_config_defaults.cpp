@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include <teleop/app/config.hpp>
-#include <teleop/app/teleop_tick.hpp>
+#include <teleop/app/config/config.hpp>
+#include <teleop/app/runtime/teleop_tick.hpp>
 
 #include "../support/doc_table.hpp"
 

@@ -17,9 +17,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <teleop/app/command_line.hpp>
-#include <teleop/app/config.hpp>
-#include <teleop/app/daemon.hpp>
+#include <teleop/app/config/command_line.hpp>
+#include <teleop/app/config/config.hpp>
+#include <teleop/app/runtime/daemon.hpp>
 
 #include "../support/temp_dir.hpp"
 #include "minimal_config.hpp"

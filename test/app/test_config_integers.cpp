@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include <teleop/app/config.hpp>
+#include <teleop/app/config/config.hpp>
 
 #include "../support/temp_dir.hpp"
 

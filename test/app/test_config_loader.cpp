@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include <teleop/app/config.hpp>
+#include <teleop/app/config/config.hpp>
 
 #include "../support/temp_dir.hpp"
 #include "minimal_config.hpp"

@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include <teleop/app/fault.hpp>
+#include <teleop/app/runtime/fault.hpp>
 #include <teleop/hw/hardware_result.hpp>
 
 namespace teleop::app {

@@ -12,7 +12,7 @@
 
 #include <gtest/gtest.h>
 
-#include <teleop/app/fixed_rate_loop.hpp>
+#include <teleop/app/runtime/fixed_rate_loop.hpp>
 
 #include "../support/allocation_probe.hpp"
 

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include <teleop/app/joint_tracking_statistics.hpp>
+#include <teleop/app/report/joint_tracking_statistics.hpp>
 
 namespace teleop::app {
 namespace {

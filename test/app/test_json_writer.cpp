@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include <teleop/app/json_writer.hpp>
+#include <teleop/app/report/json_writer.hpp>
 
 namespace teleop::app {
 namespace {

@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include <teleop/app/master_input.hpp>
-#include <teleop/app/validate.hpp>
+#include <teleop/app/runtime/master_input.hpp>
+#include <teleop/app/config/validate.hpp>
 
 namespace teleop::app {
 namespace {

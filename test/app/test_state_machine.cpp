@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include <teleop/app/state_machine.hpp>
+#include <teleop/app/runtime/state_machine.hpp>
 #include <teleop/io/telemetry_reference.hpp>
 
 namespace teleop::app {

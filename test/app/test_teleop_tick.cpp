@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include <teleop/app/teleop_tick.hpp>
+#include <teleop/app/runtime/teleop_tick.hpp>
 #include <teleop/core/reference_master.hpp>
 #include <teleop/hw/sim/zero_ft_sensor.hpp>
 #include <teleop/model/urdf_loader.hpp>

@@ -7,12 +7,12 @@
 
 #include <gtest/gtest.h>
 
-#include <teleop/app/config.hpp>
-#include <teleop/app/hardware.hpp>
-#include <teleop/app/live_tuning.hpp>
-#include <teleop/app/master_input.hpp>
-#include <teleop/app/teleop_tick.hpp>
-#include <teleop/app/validate.hpp>
+#include <teleop/app/config/config.hpp>
+#include <teleop/app/runtime/hardware.hpp>
+#include <teleop/app/runtime/live_tuning.hpp>
+#include <teleop/app/runtime/master_input.hpp>
+#include <teleop/app/runtime/teleop_tick.hpp>
+#include <teleop/app/config/validate.hpp>
 #include <teleop/io/telemetry_log.hpp>
 #include <teleop/model/urdf_loader.hpp>
 

@@ -11,7 +11,7 @@
 
 #include <gtest/gtest.h>
 
-#include <teleop/app/tracking_statistics.hpp>
+#include <teleop/app/report/tracking_statistics.hpp>
 
 #include "../support/allocation_probe.hpp"
 

@@ -9,8 +9,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <teleop/app/daemon.hpp>
-#include <teleop/app/validate.hpp>
+#include <teleop/app/runtime/daemon.hpp>
+#include <teleop/app/config/validate.hpp>
 
 #include "../support/temp_dir.hpp"
 

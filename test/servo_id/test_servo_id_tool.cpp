@@ -15,7 +15,7 @@
 
 #include <gtest/gtest.h>
 
-#include <teleop/app/config.hpp>
+#include <teleop/app/config/config.hpp>
 
 #include "../e2e/run_teleopd.hpp"
 

@@ -14,7 +14,7 @@
 #include <optional>
 #include <vector>
 
-#include <teleop/app/tracking_statistics.hpp>
+#include <teleop/app/report/tracking_statistics.hpp>
 #include <teleop/core/inverse_kinematics.hpp>
 #include <teleop/core/reference_signal.hpp>
 #include <teleop/core/transmission.hpp>

@@ -13,9 +13,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include <teleop/app/config.hpp>
-#include <teleop/app/config_plant.hpp>
-#include <teleop/app/daemon.hpp>
+#include <teleop/app/config/config.hpp>
+#include <teleop/app/config/config_plant.hpp>
+#include <teleop/app/runtime/daemon.hpp>
 #include <teleop/hw/motor_ticks.hpp>
 
 #include "rig_sim.hpp"

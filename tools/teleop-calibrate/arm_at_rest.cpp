@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <iostream>
 
-#include <teleop/app/hardware.hpp>
+#include <teleop/app/runtime/hardware.hpp>
 #include <teleop/core/transmission.hpp>
 #include <teleop/hw/hardware_error.hpp>
 #include <teleop/hw/motor_ticks.hpp>

@@ -8,7 +8,7 @@
 #include <memory>
 #include <string>
 
-#include <teleop/app/config.hpp>
+#include <teleop/app/config/config.hpp>
 #include <teleop/core/kinematics.hpp>
 #include <teleop/hw/dynamixel/dynamixel_motor_set.hpp>
 

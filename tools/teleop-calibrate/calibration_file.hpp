@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include <teleop/app/config.hpp>
+#include <teleop/app/config/config.hpp>
 
 namespace teleop::calibrate {
 

@@ -9,9 +9,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include <teleop/app/config.hpp>
-#include <teleop/app/config_error.hpp>
-#include <teleop/app/daemon.hpp>
+#include <teleop/app/config/config.hpp>
+#include <teleop/app/config/config_error.hpp>
+#include <teleop/app/runtime/daemon.hpp>
 #include <teleop/hw/hardware_error.hpp>
 
 #include "calibration_file.hpp"

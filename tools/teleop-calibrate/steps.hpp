@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include <teleop/app/config.hpp>
+#include <teleop/app/config/config.hpp>
 #include <teleop/core/kinematic_model.hpp>
 
 namespace teleop::calibrate {

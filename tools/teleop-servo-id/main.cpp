@@ -16,9 +16,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include <teleop/app/config.hpp>
-#include <teleop/app/daemon.hpp>
-#include <teleop/app/hardware.hpp>
+#include <teleop/app/config/config.hpp>
+#include <teleop/app/runtime/daemon.hpp>
+#include <teleop/app/runtime/hardware.hpp>
 #include <teleop/core/transmission.hpp>
 #include <teleop/hw/device_spec.hpp>
 

@@ -1,7 +1,7 @@
 #include "default_dds_config.hpp"
 
-#include <teleop/app/config_dds.hpp>
-#include <teleop/app/shipped_files.hpp>
+#include <teleop/app/config/config_dds.hpp>
+#include <teleop/app/config/shipped_files.hpp>
 
 namespace teleop::tools {
 

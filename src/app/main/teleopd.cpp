@@ -5,9 +5,9 @@
 #include <iostream>
 #include <unistd.h>
 
-#include <teleop/app/command_line.hpp>
-#include <teleop/app/config.hpp>
-#include <teleop/app/daemon.hpp>
+#include <teleop/app/config/command_line.hpp>
+#include <teleop/app/config/config.hpp>
+#include <teleop/app/runtime/daemon.hpp>
 
 namespace {
 

@@ -1,0 +1,109 @@
+#pragma once
+// The daemon's run, step by step (main() only sequences these):
+//   Daemon(cli, config)  validate() (validate.hpp), builds the controller and the hardware and
+//   starts it,
+//                        opens the log and the summary file (errors: ConfigError → 2,
+//                        hw::HardwareError → 3);
+//   run()                the loop, until --duration, a signal, or a fault under --fast;
+//   finish()             hold, torque off where configured, flush the log, print the summary,
+//                        and return the exit code (0; 4 when the run ended in a fault; 5 when an
+//                        output is incomplete: stdout, the summary JSON or the telemetry log).
+// If anything throws, the destructor stops the loop and the hardware the same safe way.
+
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <ostream>
+#include <stop_token>
+#include <thread>
+#include <vector>
+
+#include <teleop/app/config/command_line.hpp>
+#include <teleop/app/config/config.hpp>
+#include <teleop/app/runtime/daemon_commands.hpp>
+#include <teleop/app/runtime/dds_node.hpp>
+#include <teleop/app/runtime/fixed_rate_loop.hpp>
+#include <teleop/app/runtime/hardware.hpp>
+#include <teleop/app/report/run_summary.hpp>
+#include <teleop/app/runtime/teleop_tick.hpp>
+#include <teleop/app/config/validate.hpp>
+#include <teleop/core/controller.hpp>
+#include <teleop/core/master_source.hpp>
+#include <teleop/io/telemetry_log.hpp>
+
+namespace teleop::app {
+
+inline constexpr int kExitOk = 0;        ///< normal end
+inline constexpr int kExitUsage = 2;     ///< usage or config error
+inline constexpr int kExitHardware = 3;  ///< hardware not reachable at start
+inline constexpr int kExitFault = 4;     ///< the run ended in a fault
+inline constexpr int kExitOutput = 5;    ///< an output failed (stdout, --summary-json, the log)
+inline constexpr int kExitInternal = 1;  ///< an unexpected exception (a bug)
+
+class Daemon {
+ public:
+  Daemon(CommandLine cli, LoadedConfig config);
+  ~Daemon();
+  Daemon(const Daemon&) = delete;
+  Daemon& operator=(const Daemon&) = delete;
+  Daemon(Daemon&&) = delete;
+  Daemon& operator=(Daemon&&) = delete;
+
+  /// Runs the loop to its end (blocks). A stop signal ends it after the current tick; a second
+  /// one exits at once.
+  void run();
+  /// Stops the hardware, flushes the log, writes the text summary to stdout_fd (-1: stdout was
+  /// closed at start, which counts as a failed write) and the JSON; returns the exit code.
+  int finish(int stdout_fd);
+
+  /// The operator's commands (a transport's thread calls handle(); valid for the daemon's life).
+  [[nodiscard]] io::CommandHandler& commands() noexcept { return *commands_; }
+
+  /// Extension point: a component adds its part of the summary (called in finish()).
+  void add_summary_section(std::function<SummarySection()> make) {
+    summary_sections_.push_back(std::move(make));
+  }
+
+ private:
+  /// The joint-space run's scoring (summary section joint_tracking), fed by the log's writer.
+  io::TelemetryLog::Observer joint_tracking_observer(const Config& c);
+  void make_commands();
+  void watch_reload_requests(const std::stop_token& stop);
+  void start_dds_node();
+
+  CommandLine cli_;
+  LoadedConfig loaded_;
+  core::KinematicModel model_;
+  std::unique_ptr<core::Controller> controller_;
+  std::unique_ptr<core::MasterSource> master_;  // X_m, read by the tick
+  std::unique_ptr<Hardware> hardware_;
+  std::unique_ptr<io::TelemetryLog> log_;
+  io::OutputFile summary_file_;
+  std::unique_ptr<TeleopTick> tick_;
+  std::unique_ptr<FixedRateLoop> loop_;
+  std::unique_ptr<DaemonCommands> commands_;  // the operator's commands, SIGHUP's reload
+  std::jthread reload_watcher_;               // turns SIGHUP into a reload, while the loop runs
+  // dds.enabled or master.source: dds; after what it reads (the loop, the commands, the master)
+  std::unique_ptr<DdsNode> dds_;
+  std::vector<std::function<SummarySection()>> summary_sections_;
+  double wall_time_s_{0.0};
+  std::vector<std::string> device_warnings_;  // the drivers' set-up warnings, for the summary
+};
+
+/// First thing in main(): a closed fd 0/1/2 gets /dev/null, the stop handlers are installed and
+/// SIGPIPE/SIGXFSZ ignored. Returns false when stdout was closed.
+[[nodiscard]] bool prepare_process();
+
+/// The URDF named by robot.urdf; a UrdfError becomes a ConfigError located at that key.
+[[nodiscard]] core::KinematicModel load_robot_model(const LoadedConfig& config);
+
+/// --check-config: validate() (every check a run makes before its first tick), then prints the
+/// merged, resolved config as YAML on out and what only a run with the hardware checks (no
+/// calibration recorded) as notes on err; returns the exit code.
+[[nodiscard]] int check_config(const CommandLine& cli, const LoadedConfig& loaded_config,
+                               std::ostream& out, std::ostream& err);
+
+/// The catch-all of main(): prints one line for the exception on err, returns the exit code.
+[[nodiscard]] int report_fatal(const std::exception_ptr& error, std::ostream& err) noexcept;
+
+}  // namespace teleop::app

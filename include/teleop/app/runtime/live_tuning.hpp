@@ -1,0 +1,54 @@
+#pragma once
+// The live parameters of a running daemon: `get`, `set KEY=VALUE` and `reload`. The keys marked
+// live in the configuration reference (Field::live) may change while the loop runs; a new value
+// is validated by the config's own reader (with_overrides), turned into core::LiveGains off the
+// loop thread, handed to the loop through TeleopTick's mailbox and answered once the loop has
+// applied it at a tick boundary. Every other key is refused with the reason. reload re-reads the
+// file the daemon started with, plus its --set overrides (which keep winning, as at start-up),
+// applies the live keys that differ and names the others as not applied.
+// Not thread-safe: DaemonCommands serialises its callers.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <teleop/app/config/config.hpp>
+#include <teleop/app/runtime/teleop_tick.hpp>
+#include <teleop/io/operator_command.hpp>
+
+namespace teleop::app {
+
+/// Where the daemon's config came from.
+struct ConfigSource {
+  std::vector<std::string> paths;      ///< the YAML files (--config), in order
+  std::vector<std::string> overrides;  ///< the --set overrides, in order
+};
+
+class LiveTuning {
+ public:
+  /// in_force: the config the daemon runs with; timeout_s bounds each wait for the loop.
+  LiveTuning(TeleopTick& tick, Config in_force, ConfigSource source, double timeout_s);
+
+  [[nodiscard]] io::CommandReply get(const std::string& key) const;
+  [[nodiscard]] io::CommandReply set(const std::string& key, const std::string& value);
+  [[nodiscard]] io::CommandReply reload();
+
+  /// The values in force (what get answers with).
+  [[nodiscard]] const Config& in_force() const noexcept { return in_force_; }
+
+ private:
+  /// Hands candidate's live gains to the loop and waits for it; false with why on a refusal.
+  bool apply(const Config& candidate, std::string& why);
+
+  TeleopTick& tick_;
+  Config in_force_;
+  ConfigSource source_;
+  double timeout_s_;
+  std::uint64_t sequence_{0};
+};
+
+/// The live gains a config carries, for a tick of period_s (throws std::invalid_argument for an
+/// impedance no step could run with).
+[[nodiscard]] core::LiveGains live_gains(const Config& config);
+
+}  // namespace teleop::app

@@ -1,0 +1,24 @@
+#include <filesystem>
+#include <system_error>
+
+#include <teleop/app/config/shipped_files.hpp>
+
+#ifndef TELEOP_CONFIG_INSTALL_SUBDIR
+#error "TELEOP_CONFIG_INSTALL_SUBDIR and TELEOP_SOURCE_CONFIG_DIR are set by src/app/CMakeLists.txt"
+#endif
+
+namespace teleop::app {
+
+std::string shipped_config(const std::string& name) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  // /proc/self/exe names the binary itself, whatever the working directory or argv[0].
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  const fs::path installed = exe.parent_path().parent_path() / TELEOP_CONFIG_INSTALL_SUBDIR / name;
+  if (!ec && fs::exists(installed, ec)) return installed.string();
+  const fs::path source = fs::path(TELEOP_SOURCE_CONFIG_DIR) / name;
+  if (fs::exists(source, ec)) return source.string();
+  return installed.string();
+}
+
+}  // namespace teleop::app

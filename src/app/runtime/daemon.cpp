@@ -1,0 +1,324 @@
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <unistd.h>
+#include <utility>
+
+#include <teleop/app/report/boost_section.hpp>
+#include <teleop/app/config/calibration_check.hpp>
+#include <teleop/app/report/compliance_statistics.hpp>
+#include <teleop/app/runtime/daemon.hpp>
+#include <teleop/app/runtime/dds_node.hpp>
+#include <teleop/app/report/joint_tracking_statistics.hpp>
+#include <teleop/app/runtime/master_input.hpp>
+#include <teleop/app/report/tracking_section.hpp>
+
+#include "move_refusal_text.hpp"
+#include "stop_signals.hpp"
+#include <teleop/app/config/text_format.hpp>
+
+namespace teleop::app {
+
+namespace {
+
+LoopOptions loop_options(const LoopConfig& loop, const CommandLine& cli) {
+  LoopOptions options;
+  options.rate_hz = loop.rate_hz;
+  options.realtime = loop.realtime;
+  options.priority = loop.priority;
+  options.cpu = loop.cpu;
+  options.simulated_time = cli.fast;
+  // --duration overrides the config's run length (an experiment sets its own).
+  const double duration_s = cli.duration_s > 0.0 ? cli.duration_s : loop.duration_s;
+  if (duration_s > 0.0) {
+    // At least one tick: a duration shorter than a period must not mean "forever".
+    const double ticks = std::max(1.0, std::round(duration_s * loop.rate_hz));
+    options.max_ticks = static_cast<std::uint64_t>(ticks);
+  }
+  return options;
+}
+
+void log_counts(RunSummary& s, const io::TelemetryLog& log) {
+  s.log_path = log.path();
+  s.samples_written = log.samples_written();
+  s.samples_dropped = log.samples_dropped();
+  s.samples_lost = log.samples_lost();
+  s.samples_cut = log.samples_cut();
+  if (!log.error().empty()) s.warnings.push_back(log.error());
+  if (log.samples_cut() > 0) {
+    s.warnings.push_back("telemetry log: " + std::to_string(log.samples_cut()) +
+                         " samples still queued after the stop budget were not written");
+  }
+}
+
+}  // namespace
+
+bool prepare_process() {
+  const bool stdout_open = io::ensure_standard_fds_open();
+  detail::install_stop_handlers();
+  return stdout_open;
+}
+
+io::TelemetryLog::Observer Daemon::joint_tracking_observer(const Config& c) {
+  JointTrackingParams p;
+  p.joint = c.master.joint - 1;
+  p.settle_s = c.hardware.plant.tracking.settle_s;
+  if (c.hardware.plant.configuration_change.enabled) {
+    p.change_s = c.hardware.plant.configuration_change.time_s;
+  }
+  auto stats = std::make_shared<JointTrackingStatistics>(p);
+  add_summary_section([stats] { return joint_tracking_section(stats->compute()); });
+  const auto j = static_cast<Eigen::Index>(p.joint);
+  return [stats, j](const io::TelemetrySample& sample) {
+    if (sample.state != static_cast<std::uint8_t>(State::kFollowing)) return;
+    stats->add(sample.time_s, sample.q_reference_rad[j], sample.q_true_rad[j]);
+  };
+}
+
+Daemon::Daemon(CommandLine cli, LoadedConfig config)
+    : cli_(std::move(cli)), loaded_(with_command_line(cli_, std::move(config))) {
+  const Config& c = loaded_.config;
+  // Every configuration check, as --check-config makes them: past this line a refusal is a
+  // device, a socket or the system (exit 3, or the loop's real-time request), not the config.
+  model_ = validate(cli_, loaded_);
+  controller_ = std::make_unique<core::Controller>(model_, c.controller_params());
+  {
+    const detail::ScopedSignalBlock block;  // a DDS or UDP master's threads never take the signals
+    master_ = make_master(loaded_);
+  }
+  if (auto report = master_report(*master_)) add_summary_section(std::move(report));
+
+  // Files first: a bad path should fail before the motors get torque (validate() has checked
+  // them against the inputs before anything is opened, which truncates).
+  if (!cli_.summary_json.empty()) {
+    try {
+      summary_file_ = io::OutputFile(cli_.summary_json);
+    } catch (const io::OutputFileError& e) {  // the option is the key: said once, path once
+      throw ConfigError("--summary-json", "", e.reason(), cli_.summary_json);
+    }
+  }
+  // A simulated run with a moving reference is scored against the plant's ground truth, off
+  // the loop thread: the log's writer hands each sample to the tracking statistics.
+  io::TelemetryLog::Observer observer;
+  const bool scored = c.hardware.motors.driver == MotorDriver::kSim &&
+                      c.hardware.plant.tracking.enabled &&
+                      c.reference.waveform != core::Waveform::kHold;
+  if (scored && c.master.space == core::MasterSpace::kJoint) {
+    observer = joint_tracking_observer(c);
+  } else if (scored) {
+    auto tracking = std::make_shared<TrackingStatistics>(
+        c.reference.base_axis, c.reference.angular_frequency_rad_s,
+        c.hardware.plant.tracking.motion_threshold_m);
+    // The impedance runs are also scored for compliance (Fig. 7(e-f)).
+    std::shared_ptr<ComplianceStatistics> compliance;
+    if (c.impedance.enabled) {
+      compliance = std::make_shared<ComplianceStatistics>(c.reference.base_axis,
+                                                          c.reference.angular_frequency_rad_s);
+      add_summary_section([compliance] { return compliance_section(compliance->compute()); });
+    }
+    // A run with the reversal boost says how often it acted.
+    std::shared_ptr<BoostCount> boost;
+    if (core::runs_static(c.compensation.mode) && c.compensation.reversal.enabled) {
+      boost = std::make_shared<BoostCount>();
+      add_summary_section([boost] { return boost_section(*boost); });
+    }
+    observer = [tracking, compliance, boost](const io::TelemetrySample& sample) {
+      const bool following = sample.state == static_cast<std::uint8_t>(State::kFollowing);
+      tracking->add(sample.time_s, sample.reference_m, sample.base_p_tool_true_m, following);
+      if (boost) boost->add(sample.boosting, following);
+      if (compliance && following) {
+        compliance->add(sample.time_s, sample.reference_m, sample.base_p_tool_true_m,
+                        sample.environment_force_N);
+      }
+    };
+    add_summary_section([tracking] { return tracking_section(tracking->compute()); });
+  }
+  if (!c.log.path.empty() || observer) {
+    try {
+      // Under --fast there is no deadline to keep, so the log waits rather than drop a tick.
+      log_ =
+          std::make_unique<io::TelemetryLog>(c.log.path, observer,
+                                             cli_.fast ? io::TelemetryLog::Overflow::kWait
+                                                       : io::TelemetryLog::Overflow::kDropAndCount);
+    } catch (const io::OutputFileError& e) {
+      throw loaded_.origins.error("log.path", e.reason(), c.log.path);
+    }
+  }
+
+  hardware_ = make_hardware(c, model_);  // an adaptive mode's encoder: check_pipeline()
+  // Real motors start only calibrated and inside the URDF's limits (checked torque off).
+  hardware_->start([this] {
+    check_calibrated_start(loaded_.config, model_, *hardware_->motors, cli_.config_paths.front());
+  });
+  for (const auto& report : hardware_->reports) {
+    add_summary_section([this, report] {
+      hw::DeviceReport r = report();
+      device_warnings_.insert(device_warnings_.end(), r.warnings.begin(), r.warnings.end());
+      return SummarySection{r.name, r.json, r.text};
+    });
+  }
+
+  TickOptions tick;
+  tick.period_s = 1.0 / c.loop.rate_hz;
+  tick.autostart = c.controller.autostart;
+  tick.stop_on_fault = cli_.fast;
+  tick.max_consecutive_hw_errors = c.safety.max_consecutive_hw_errors;
+  tick.require_master_enable = c.master.require_enable;
+  tick_ = std::make_unique<TeleopTick>(*controller_, *hardware_, log_.get(), tick,
+                                       &detail::stop_signal_count());
+  tick_->set_master(master_.get());
+  tick_->hardware_ready();
+  add_summary_section([this] {
+    return detail::first_motion_section(controller_->reduced_speed(), tick_->autostart_refusal());
+  });
+  loop_ = std::make_unique<FixedRateLoop>(loop_options(c.loop, cli_));
+  make_commands();
+  start_dds_node();
+}
+
+// --- Operator commands: the handler a command transport is given, and SIGHUP's reload. ---
+
+void Daemon::make_commands() {
+  ConfigSource source{cli_.config_paths, cli_.overrides};
+  // --log is part of the start's overrides: a reload does not report log.path as changed.
+  if (!cli_.log_path.empty())
+    source.overrides.push_back("log.path=" + detail::quoted(cli_.log_path));
+  commands_ =
+      std::make_unique<DaemonCommands>(*tick_, *hardware_, loaded_.config, std::move(source));
+}
+
+void Daemon::watch_reload_requests(const std::stop_token& stop) {
+  constexpr auto kPoll = std::chrono::milliseconds(20);
+  int handled = 0;  // a SIGHUP during start-up is served once the loop runs
+  while (!stop.stop_requested()) {
+    std::this_thread::sleep_for(kPoll);
+    const int requested = detail::reload_request_count().load();
+    if (requested == handled) continue;
+    handled = requested;
+    io::OperatorCommand reload;
+    reload.kind = io::CommandKind::kReload;
+    const io::CommandReply r = commands_->handle(reload);
+    std::fprintf(stderr, "teleopd: SIGHUP: %s%s\n",
+                 r.accepted ? "" : "refused: ", r.message.c_str());
+  }
+}
+
+// --- end of operator commands ---
+
+// --- The DDS node: telemetry and diagnostics out (a tap the tick feeds, decimated, never
+// waited on), the operator's commands in (rt/teleop/command, answered by commands_), the counts
+// in the summary. Its threads (and Cyclone's) never take the stop signals. ---
+void Daemon::start_dds_node() {
+  if (!dds_wanted(loaded_.config)) return;
+  const detail::ScopedSignalBlock block;
+  dds_ = std::make_unique<DdsNode>(loaded_, model_, &loop_->live_overruns(), master_.get());
+  dds_->report_faults_of(*tick_);
+  tick_->set_telemetry_tap(&dds_->telemetry());
+  dds_->serve_commands(*commands_);
+  add_summary_section([this] { return dds_section(*dds_, master_.get()); });
+}
+// --- end of the DDS node ---
+
+Daemon::~Daemon() {
+  reload_watcher_ = std::jthread();  // no command reaches the loop or the hardware any more
+  dds_.reset();                      // nor over DDS
+  // Also the exception path: no tick may run once the hardware is stopped.
+  if (loop_) {
+    loop_->request_stop();
+    loop_->join();
+  }
+  if (hardware_) hardware_->stop(loaded_.config.safety.torque_off_on_stop);
+}
+
+void Daemon::run() {
+  detail::install_stop_handlers();
+  const auto started = std::chrono::steady_clock::now();
+  {
+    const detail::ScopedSignalBlock block;  // the threads started here never take the signals
+    if (log_) log_->start();
+    try {
+      loop_->start(*tick_);
+    } catch (const std::runtime_error& e) {
+      if (loaded_.config.loop.realtime != RealtimeMode::kRequire) throw;
+      throw loaded_.origins.error("loop.realtime", e.what(), "require");
+    }
+    reload_watcher_ =
+        std::jthread([this](const std::stop_token& stop) { watch_reload_requests(stop); });
+  }
+  loop_->join();
+  reload_watcher_ = std::jthread();  // requests a stop and joins
+  wall_time_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+}
+
+int Daemon::finish(int stdout_fd) {
+  const Config& c = loaded_.config;
+  RunSummary s;
+  s.state = to_string(tick_->state());  // before stopping: following, fault or stopping
+  hardware_->stop(c.safety.torque_off_on_stop);
+  if (log_) log_->stop_and_flush();  // bounded: see TelemetryLog's stop budget
+  if (const int signo = detail::first_stop_signal(); signo != 0) {
+    s.stop_signal = detail::signal_name(signo);
+  }
+
+  const LoopStats& stats = loop_->stats();
+  s.ticks = stats.ticks;
+  s.rate_hz = c.loop.rate_hz;
+  s.duration_s = static_cast<double>(stats.ticks) / c.loop.rate_hz;
+  s.wall_time_s = wall_time_s_;
+  s.fast = cli_.fast;
+  for (std::size_t i = 0; i < tick_->fault_count(); ++i) {
+    if (i == TeleopTick::kMaxFaultRecords) {
+      s.faults.push_back(std::to_string(tick_->fault_count() - i) + " more");
+      break;
+    }
+    s.faults.push_back(describe(tick_->faults()[i]));
+  }
+  s.overruns = stats.overruns;
+  s.skipped_periods = stats.skipped_periods;
+  s.tick_compute_us = quantiles_us(stats.compute);
+  if (!cli_.fast) s.wakeup_latency_us = quantiles_us(stats.wakeup_latency);
+  s.realtime_applied = stats.realtime_applied;
+  for (const auto& w : loop_->warnings()) s.warnings.push_back(w);
+  s.motor_read_errors = tick_->motor_read_errors();
+  s.motor_write_errors = tick_->motor_write_errors();
+  s.ft_read_errors = tick_->ft_read_errors();
+  if (log_) log_counts(s, *log_);
+  for (const auto& make : summary_sections_) s.sections.push_back(make());
+  for (const auto& w : device_warnings_) s.warnings.push_back(w);
+
+  // The text first, so that the JSON (the record a script reads) tells whether stdout failed.
+  // A fault outranks an incomplete output: its code is the one a supervisor must act on.
+  const auto code = [&] {
+    // A fault still standing when a stop signal came ends the run in that fault too.
+    if (tick_->state() == State::kFault || tick_->fault_standing()) return kExitFault;
+    const bool log_incomplete = log_ && (!log_->error().empty() || log_->samples_cut() > 0);
+    return log_incomplete ? kExitOutput : kExitOk;
+  };
+  s.exit_code = code();
+  const std::string text = to_text(s);
+  const int stdout_errno =
+      stdout_fd < 0 ? EBADF : io::write_all(stdout_fd, text.data(), text.size(), nullptr);
+  if (stdout_errno != 0) {
+    s.warnings.push_back("stdout: " + io::error_text(stdout_errno) +
+                         (stdout_fd < 0 ? " (closed at start)" : "") +
+                         ": the text summary is lost");
+    if (s.exit_code == kExitOk) s.exit_code = kExitOutput;
+  }
+  if (summary_file_.is_open()) {
+    const std::string json = to_json(s);
+    int e = summary_file_.write(json.data(), json.size());
+    if (e != 0) (void)summary_file_.truncate(0);  // no partial JSON: a reader sees none
+    const int close_errno = summary_file_.close();
+    if (e == 0) e = close_errno;
+    if (e != 0) {
+      std::fprintf(stderr, "--summary-json: %s: write failed: %s\n", cli_.summary_json.c_str(),
+                   io::error_text(e).c_str());
+      if (s.exit_code == kExitOk) s.exit_code = kExitOutput;
+    }
+  }
+  return s.exit_code;
+}
+
+}  // namespace teleop::app
