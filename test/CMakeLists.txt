@@ -112,3 +112,6 @@ teleop_test(teleop_servo_id_tests SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/servo_id/*
 if(TARGET teleop_servo_id_tests)
   add_dependencies(teleop_servo_id_tests teleop-servo-id rig-sim)
 endif()
+# The app's layers include one way (runtime → report → config): a grep over the sources.
+add_test(NAME teleop_app_layering
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${TELEOP_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/app_layering.cmake)

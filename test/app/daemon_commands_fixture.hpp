@@ -15,6 +15,8 @@
 
 #include <gtest/gtest.h>
 
+#include <teleop/app/config/domain_params.hpp>
+#include <teleop/app/config/robot_model.hpp>
 #include <teleop/app/runtime/daemon.hpp>
 #include <teleop/app/runtime/daemon_commands.hpp>
 #include <teleop/app/runtime/master_input.hpp>
@@ -66,7 +68,7 @@ class CommandsTest : public ::testing::Test {
     loaded_ = load_config(path_);
     model_ = load_robot_model(loaded_);
     const Config& c = loaded_.config;
-    controller_ = std::make_unique<core::Controller>(model_, c.controller_params());
+    controller_ = std::make_unique<core::Controller>(model_, controller_params(c));
     master_ = make_master(loaded_);
     hardware_ = make_hardware(c, model_);
     if (adapt_hardware_) adapt_hardware_(*hardware_);

@@ -10,6 +10,7 @@
 
 #include <teleop/app/config/config.hpp>
 #include <teleop/app/config/config_plant.hpp>
+#include <teleop/app/config/domain_params.hpp>
 #include <teleop/model/urdf_loader.hpp>
 
 #include "../support/compensated_tracking.hpp"

@@ -9,8 +9,9 @@
 #include <gtest/gtest.h>
 
 #include <teleop/app/config/config.hpp>
-#include <teleop/app/runtime/master_input.hpp>
+#include <teleop/app/config/domain_params.hpp>
 #include <teleop/app/config/validate.hpp>
+#include <teleop/app/runtime/master_input.hpp>
 
 #include "../support/temp_dir.hpp"
 #include "minimal_config.hpp"
@@ -45,7 +46,7 @@ constexpr const char* kStatic =
     "  axes:\n";                                   // 12
 
 TEST_F(CompensationConfigTest, ByDefaultOnlyTableIIsAxisIsCompensated) {
-  const core::ControllerParams p = load("").config.controller_params();
+  const core::ControllerParams p = controller_params(load("").config);
   EXPECT_FALSE(p.compensation.axes[0].enabled);
   EXPECT_FALSE(p.compensation.axes[1].enabled);
   EXPECT_TRUE(p.compensation.axes[2].enabled);
@@ -76,7 +77,7 @@ TEST_F(CompensationConfigTest, EachAxisTakesItsOwnTableOfAsManyRowsAsGiven) {
                               "        k4: [1, 1, 1, 1, 1, 1, 1, 1]\n"
                               "    z: {enabled: false}\n");
   EXPECT_NO_THROW(check_compensation(c));
-  const core::StaticCompensationParams p = c.config.controller_params().compensation;
+  const core::StaticCompensationParams p = controller_params(c.config).compensation;
   EXPECT_TRUE(p.axes[0].enabled);
   EXPECT_EQ(p.axes[0].direction, -Eigen::Vector3d::UnitX());
   EXPECT_EQ(p.axes[0].table.row_count, 1U);

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <teleop/app/config/config.hpp>
+#include <teleop/app/config/domain_params.hpp>
 #include <teleop/app/runtime/teleop_tick.hpp>
 
 #include "../support/doc_table.hpp"
@@ -52,7 +53,7 @@ TEST(ConfigDefaults, SectionsWithTheirOwnStructTakeTheDomainDefaults) {
   EXPECT_EQ(c.loop.realtime, loop.realtime);
   EXPECT_EQ(c.loop.priority, loop.priority);
   EXPECT_EQ(c.loop.cpu, loop.cpu);
-  const core::ControllerParams from_config = c.controller_params();
+  const core::ControllerParams from_config = controller_params(c);
   const core::ControllerParams controller;
   EXPECT_EQ(from_config.home_q_rad, controller.home_q_rad);
   EXPECT_EQ(from_config.max_joint_step_rad, controller.max_joint_step_rad);

@@ -19,6 +19,7 @@
 
 #include <teleop/app/config/command_line.hpp>
 #include <teleop/app/config/config.hpp>
+#include <teleop/app/config/robot_model.hpp>
 #include <teleop/app/runtime/daemon.hpp>
 
 #include "../support/temp_dir.hpp"

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <teleop/app/config/config.hpp>
+#include <teleop/app/config/domain_params.hpp>
 
 #include "../support/temp_dir.hpp"
 #include "minimal_config.hpp"
@@ -301,7 +302,7 @@ TEST_F(ConfigLoader, HomingLimitsReachTheController) {
       write(kValid),
       std::vector<std::string>{"controller.homing.max_velocity_rad_s=0.25",
                                "controller.homing.max_acceleration_rad_s2=3", "loop.rate_hz=500"});
-  const core::ControllerParams p = c.config.controller_params();
+  const core::ControllerParams p = controller_params(c.config);
   EXPECT_EQ(p.homing.max_velocity_rad_s, 0.25);
   EXPECT_EQ(p.homing.max_acceleration_rad_s2, 3.0);
   EXPECT_EQ(p.period_s, 1.0 / 500.0);

@@ -6,8 +6,9 @@
 
 #include <gtest/gtest.h>
 
-#include <teleop/app/runtime/master_input.hpp>
+#include <teleop/app/config/replay_file.hpp>
 #include <teleop/app/config/validate.hpp>
+#include <teleop/app/runtime/master_input.hpp>
 
 namespace teleop::app {
 namespace {

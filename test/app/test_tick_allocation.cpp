@@ -8,11 +8,12 @@
 #include <gtest/gtest.h>
 
 #include <teleop/app/config/config.hpp>
+#include <teleop/app/config/domain_params.hpp>
+#include <teleop/app/config/validate.hpp>
 #include <teleop/app/runtime/hardware.hpp>
 #include <teleop/app/runtime/live_tuning.hpp>
 #include <teleop/app/runtime/master_input.hpp>
 #include <teleop/app/runtime/teleop_tick.hpp>
-#include <teleop/app/config/validate.hpp>
 #include <teleop/io/telemetry_log.hpp>
 #include <teleop/model/urdf_loader.hpp>
 
@@ -49,7 +50,7 @@ struct TickRig {
   explicit TickRig(const LoadedConfig& loaded)
       : c(loaded.config),
         model(model::load_urdf(c.robot.urdf)),
-        controller(model, c.controller_params()),
+        controller(model, controller_params(c)),
         hardware(make_hardware(c, model)),
         log(""),
         tick(controller, *hardware, &log, options_of(c)),

@@ -9,8 +9,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <teleop/app/runtime/daemon.hpp>
 #include <teleop/app/config/validate.hpp>
+#include <teleop/app/runtime/daemon.hpp>
+#include <teleop/app/runtime/startup.hpp>
 
 #include "../support/temp_dir.hpp"
 

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include <teleop/app/config/domain_params.hpp>
 #include <teleop/app/runtime/hardware.hpp>
 #include <teleop/core/transmission.hpp>
 #include <teleop/hw/hardware_error.hpp>

@@ -17,6 +17,8 @@
 #include <CLI/CLI.hpp>
 
 #include <teleop/app/config/config.hpp>
+#include <teleop/app/config/domain_params.hpp>
+#include <teleop/app/config/robot_model.hpp>
 #include <teleop/app/runtime/daemon.hpp>
 #include <teleop/app/runtime/hardware.hpp>
 #include <teleop/core/transmission.hpp>

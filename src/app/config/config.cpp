@@ -48,42 +48,6 @@ void visit_config(ConfigVisitor& v, Config& c) {
   v.section("dds", [&](ConfigVisitor& s) { visit_dds(s, c.dds); });
 }
 
-core::ControllerParams Config::controller_params() const {
-  core::ControllerParams p;
-  p.transmission = transmission;
-  p.ik_weights = robot.ik_weights;
-  p.period_s = 1.0 / loop.rate_hz;
-  p.home_q_rad = controller.home_q_rad;
-  p.max_joint_step_rad = controller.max_joint_step_rad;
-  p.mapping = mapping;
-  p.tracking_axis = reference.base_axis;
-  p.compensation_mode = compensation.mode;
-  p.compensation = compensation.params;
-  for (std::size_t i = 0; i < core::kCompensatedAxes; ++i) {
-    p.compensation.axes[i] = compensated_axis(compensation.axes[i], i);
-  }
-  p.reversal = compensation.reversal;
-  p.reversal.profile_velocity_rad_s = controller.profile_velocity_rad_s;
-  p.reversal.profile_acceleration_rad_s2 = controller.profile_acceleration_rad_s2;
-  p.wrench = wrench;
-  p.impedance_enabled = impedance.enabled;
-  p.impedance = impedance.params;
-  p.safety = safety.limits;
-  p.homing = controller.homing;
-  p.jog = controller.jog;
-  const ReducedSpeedConfig& r = controller.reduced_speed;
-  p.reduced_speed.max_tool_speed_m_s = r.max_tool_speed_m_s;
-  p.reduced_speed.max_joint_speed_rad_s = r.max_joint_speed_rad_s;
-  p.reduced_speed.on_at_start =
-      r.at_start == ReducedSpeedStart::kOn ||
-      (r.at_start == ReducedSpeedStart::kAuto && hardware.motors.driver != MotorDriver::kSim);
-  p.master_space = master.space;
-  p.master_joint = master.joint - 1;
-  p.adaptive = compensation.adaptive;
-  p.adaptive_joints = compensation.adaptive_joints;
-  return p;
-}
-
 namespace {
 
 std::vector<std::string> split_key(const std::string& key) {

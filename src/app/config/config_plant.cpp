@@ -141,28 +141,4 @@ void visit_plant(ConfigVisitor& v, PlantConfig& c) {
   });
 }
 
-hw::sim::TendonSheathPlantParams plant_params(const PlantConfig& plant,
-                                              double motor_time_constant_s,
-                                              double motor_max_velocity_rad_s,
-                                              const core::TransmissionParams& transmission,
-                                              const JointVector& home_q_rad) {
-  hw::sim::TendonSheathPlantParams p;
-  for (hw::sim::ServoParams& servo : p.servos) {
-    servo.time_constant_s = motor_time_constant_s;
-    servo.max_velocity_rad_s = motor_max_velocity_rad_s;
-    servo.max_acceleration_rad_s2 = plant.max_acceleration_rad_s2;
-  }
-  p.tendons = plant.tendons;
-  p.bend_angle_rad = plant.bend_angle_rad;
-  p.transmission = transmission;
-  p.environment = plant.environment;
-  p.ft_sensor = plant.ft_sensor;
-  if (plant.configuration_change.enabled) {
-    p.configuration_change.time_s = plant.configuration_change.time_s;
-    p.configuration_change.bend_angle_rad = plant.configuration_change.bend_angle_rad;
-  }
-  p.initial_q_rad = plant.initial_q_rad.value_or(home_q_rad);
-  return p;
-}
-
 }  // namespace teleop::app

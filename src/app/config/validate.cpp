@@ -6,9 +6,9 @@
 
 #include <teleop/app/config/adaptive_stability_check.hpp>
 #include <teleop/app/config/config_compensation.hpp>
-#include <teleop/app/runtime/daemon.hpp>
-#include <teleop/app/runtime/dds_node.hpp>
-#include <teleop/app/runtime/master_input.hpp>
+#include <teleop/app/config/domain_params.hpp>
+#include <teleop/app/config/replay_file.hpp>
+#include <teleop/app/config/robot_model.hpp>
 #include <teleop/app/config/validate.hpp>
 #include <teleop/core/parameter_error.hpp>
 #include <teleop/io/dds/participant.hpp>
@@ -35,7 +35,7 @@ void check_motor_ids(const LoadedConfig& config) {
   }
 }
 
-/// The config key a ControllerParams member comes from (Config::controller_params()).
+/// The config key a ControllerParams member comes from (controller_params(), domain_params.hpp).
 std::string config_key_of(const std::string& parameter) {
   static constexpr std::array<std::pair<const char*, const char*>, 7> kPrefixes{{
       {"reduced_speed.", "controller.reduced_speed."},
@@ -116,7 +116,7 @@ void check_pipeline(const LoadedConfig& config) {
 
 void check_controller(const LoadedConfig& config) {
   try {
-    core::check_controller_params(config.config.controller_params());
+    core::check_controller_params(controller_params(config.config));
   } catch (const core::ParameterError& e) {
     throw config.origins.error(config_key_of(e.parameter()), e.what(), "");
   }

@@ -1,13 +1,17 @@
-// teleopd: parse → config → hardware → loop → summary. Everything else is in teleop_app.
-// The function-try-block catches what any step throws; by then the Daemon's destructor has
-// stopped the loop and put the hardware in its safe stop state (hold, torque off if configured).
+// teleopd: parse → config → hardware → loop → summary. Everything else is in teleop_runtime,
+// teleop_report and teleop_config. The function-try-block catches what any step throws; by then the
+// Daemon's destructor has stopped the loop and put the hardware in its safe stop state (hold,
+// torque off if configured).
 
 #include <iostream>
 #include <unistd.h>
 
 #include <teleop/app/config/command_line.hpp>
 #include <teleop/app/config/config.hpp>
+#include <teleop/app/report/experiment_scoring.hpp>
 #include <teleop/app/runtime/daemon.hpp>
+#include <teleop/app/runtime/startup.hpp>
+#include <teleop/app/runtime/state_machine.hpp>
 
 namespace {
 
@@ -32,8 +36,10 @@ int main(int argc, char** argv) try {
   if (cli.check_config) {
     return checked_stdout(app::check_config(cli, config, std::cout, std::cerr), stdout_open);
   }
-  app::Daemon daemon(cli, config);  // URDF, controller, hardware started, log opened
-  daemon.run();                     // until --duration, a signal, or a fault under --fast
+  // The papers' scores the config asks for, plugged into the run's log and summary.
+  constexpr auto kFollowing = static_cast<std::uint8_t>(app::State::kFollowing);
+  app::Daemon daemon(cli, config, app::experiment_scoring(config.config, kFollowing));
+  daemon.run();  // until --duration, a signal, or a fault under --fast
   return daemon.finish(stdout_open ? STDOUT_FILENO : -1);  // hold, torque off, flush → 0, 4, 5
 } catch (...) {
   return teleop::app::report_fatal(std::current_exception(), std::cerr);

@@ -6,39 +6,20 @@
 #include <unistd.h>
 #include <utility>
 
-#include <teleop/app/report/boost_section.hpp>
 #include <teleop/app/config/calibration_check.hpp>
-#include <teleop/app/report/compliance_statistics.hpp>
+#include <teleop/app/config/domain_params.hpp>
+#include <teleop/app/config/text_format.hpp>
 #include <teleop/app/runtime/daemon.hpp>
 #include <teleop/app/runtime/dds_node.hpp>
-#include <teleop/app/report/joint_tracking_statistics.hpp>
 #include <teleop/app/runtime/master_input.hpp>
-#include <teleop/app/report/tracking_section.hpp>
+#include <teleop/app/runtime/startup.hpp>
 
 #include "move_refusal_text.hpp"
 #include "stop_signals.hpp"
-#include <teleop/app/config/text_format.hpp>
 
 namespace teleop::app {
 
 namespace {
-
-LoopOptions loop_options(const LoopConfig& loop, const CommandLine& cli) {
-  LoopOptions options;
-  options.rate_hz = loop.rate_hz;
-  options.realtime = loop.realtime;
-  options.priority = loop.priority;
-  options.cpu = loop.cpu;
-  options.simulated_time = cli.fast;
-  // --duration overrides the config's run length (an experiment sets its own).
-  const double duration_s = cli.duration_s > 0.0 ? cli.duration_s : loop.duration_s;
-  if (duration_s > 0.0) {
-    // At least one tick: a duration shorter than a period must not mean "forever".
-    const double ticks = std::max(1.0, std::round(duration_s * loop.rate_hz));
-    options.max_ticks = static_cast<std::uint64_t>(ticks);
-  }
-  return options;
-}
 
 void log_counts(RunSummary& s, const io::TelemetryLog& log) {
   s.log_path = log.path();
@@ -61,29 +42,13 @@ bool prepare_process() {
   return stdout_open;
 }
 
-io::TelemetryLog::Observer Daemon::joint_tracking_observer(const Config& c) {
-  JointTrackingParams p;
-  p.joint = c.master.joint - 1;
-  p.settle_s = c.hardware.plant.tracking.settle_s;
-  if (c.hardware.plant.configuration_change.enabled) {
-    p.change_s = c.hardware.plant.configuration_change.time_s;
-  }
-  auto stats = std::make_shared<JointTrackingStatistics>(p);
-  add_summary_section([stats] { return joint_tracking_section(stats->compute()); });
-  const auto j = static_cast<Eigen::Index>(p.joint);
-  return [stats, j](const io::TelemetrySample& sample) {
-    if (sample.state != static_cast<std::uint8_t>(State::kFollowing)) return;
-    stats->add(sample.time_s, sample.q_reference_rad[j], sample.q_true_rad[j]);
-  };
-}
-
-Daemon::Daemon(CommandLine cli, LoadedConfig config)
+Daemon::Daemon(CommandLine cli, LoadedConfig config, RunScoring scoring)
     : cli_(std::move(cli)), loaded_(with_command_line(cli_, std::move(config))) {
   const Config& c = loaded_.config;
   // Every configuration check, as --check-config makes them: past this line a refusal is a
   // device, a socket or the system (exit 3, or the loop's real-time request), not the config.
   model_ = validate(cli_, loaded_);
-  controller_ = std::make_unique<core::Controller>(model_, c.controller_params());
+  controller_ = std::make_unique<core::Controller>(model_, controller_params(c));
   {
     const detail::ScopedSignalBlock block;  // a DDS or UDP master's threads never take the signals
     master_ = make_master(loaded_);
@@ -99,42 +64,10 @@ Daemon::Daemon(CommandLine cli, LoadedConfig config)
       throw ConfigError("--summary-json", "", e.reason(), cli_.summary_json);
     }
   }
-  // A simulated run with a moving reference is scored against the plant's ground truth, off
-  // the loop thread: the log's writer hands each sample to the tracking statistics.
-  io::TelemetryLog::Observer observer;
-  const bool scored = c.hardware.motors.driver == MotorDriver::kSim &&
-                      c.hardware.plant.tracking.enabled &&
-                      c.reference.waveform != core::Waveform::kHold;
-  if (scored && c.master.space == core::MasterSpace::kJoint) {
-    observer = joint_tracking_observer(c);
-  } else if (scored) {
-    auto tracking = std::make_shared<TrackingStatistics>(
-        c.reference.base_axis, c.reference.angular_frequency_rad_s,
-        c.hardware.plant.tracking.motion_threshold_m);
-    // The impedance runs are also scored for compliance (Fig. 7(e-f)).
-    std::shared_ptr<ComplianceStatistics> compliance;
-    if (c.impedance.enabled) {
-      compliance = std::make_shared<ComplianceStatistics>(c.reference.base_axis,
-                                                          c.reference.angular_frequency_rad_s);
-      add_summary_section([compliance] { return compliance_section(compliance->compute()); });
-    }
-    // A run with the reversal boost says how often it acted.
-    std::shared_ptr<BoostCount> boost;
-    if (core::runs_static(c.compensation.mode) && c.compensation.reversal.enabled) {
-      boost = std::make_shared<BoostCount>();
-      add_summary_section([boost] { return boost_section(*boost); });
-    }
-    observer = [tracking, compliance, boost](const io::TelemetrySample& sample) {
-      const bool following = sample.state == static_cast<std::uint8_t>(State::kFollowing);
-      tracking->add(sample.time_s, sample.reference_m, sample.base_p_tool_true_m, following);
-      if (boost) boost->add(sample.boosting, following);
-      if (compliance && following) {
-        compliance->add(sample.time_s, sample.reference_m, sample.base_p_tool_true_m,
-                        sample.environment_force_N);
-      }
-    };
-    add_summary_section([tracking] { return tracking_section(tracking->compute()); });
-  }
+  // The run's scoring (report/experiment_scoring.hpp), after the master's section as before: an
+  // observer the log's writer hands each sample to, off the loop thread.
+  io::TelemetryLog::Observer observer = std::move(scoring.observer);
+  for (auto& section : scoring.sections) add_summary_section(std::move(section));
   if (!c.log.path.empty() || observer) {
     try {
       // Under --fast there is no deadline to keep, so the log waits rather than drop a tick.
@@ -160,20 +93,14 @@ Daemon::Daemon(CommandLine cli, LoadedConfig config)
     });
   }
 
-  TickOptions tick;
-  tick.period_s = 1.0 / c.loop.rate_hz;
-  tick.autostart = c.controller.autostart;
-  tick.stop_on_fault = cli_.fast;
-  tick.max_consecutive_hw_errors = c.safety.max_consecutive_hw_errors;
-  tick.require_master_enable = c.master.require_enable;
-  tick_ = std::make_unique<TeleopTick>(*controller_, *hardware_, log_.get(), tick,
+  tick_ = std::make_unique<TeleopTick>(*controller_, *hardware_, log_.get(), tick_options(c, cli_),
                                        &detail::stop_signal_count());
   tick_->set_master(master_.get());
   tick_->hardware_ready();
   add_summary_section([this] {
     return detail::first_motion_section(controller_->reduced_speed(), tick_->autostart_refusal());
   });
-  loop_ = std::make_unique<FixedRateLoop>(loop_options(c.loop, cli_));
+  loop_ = std::make_unique<FixedRateLoop>(loop_options(c, cli_));
   make_commands();
   start_dds_node();
 }

@@ -1,8 +1,9 @@
 #include <stdexcept>
 
-#include <teleop/app/runtime/dds_node.hpp>
-#include <teleop/app/report/json_writer.hpp>
+#include <teleop/app/config/domain_params.hpp>
 #include <teleop/app/config/shipped_files.hpp>
+#include <teleop/app/report/json_writer.hpp>
+#include <teleop/app/runtime/dds_node.hpp>
 #include <teleop/app/runtime/state_machine.hpp>
 #include <teleop/app/runtime/teleop_tick.hpp>
 #include <teleop/io/dds/dds_master_source.hpp>
@@ -43,19 +44,6 @@ void add_master_counts(const io::dds::DdsMasterSource& master, io::dds::KeyValue
 }
 
 }  // namespace
-
-io::dds::DdsOptions dds_options(const LoadedConfig& config) {
-  const DdsConfig& d = config.config.dds;
-  io::dds::DdsOptions o;
-  o.domain = d.domain;
-  // The loader made it absolute (or the shipped file when no file names it).
-  o.config_file = d.config_file.empty() ? shipped_config(kDefaultDdsConfigName) : d.config_file;
-  return o;
-}
-
-bool dds_wanted(const Config& config) noexcept {
-  return config.dds.enabled || config.master.source == MasterSourceKind::kDds;
-}
 
 DdsNode::DdsNode(const LoadedConfig& config, const core::KinematicModel& model,
                  const std::atomic<std::uint64_t>* overruns, const core::MasterSource* master) {

@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include <teleop/app/config/domain_params.hpp>
 #include <teleop/app/runtime/live_tuning.hpp>
 
 #include "bounded_wait.hpp"
@@ -59,20 +60,6 @@ bool loosens(const Config& from, const Config& to, std::string& why) {
 }
 
 }  // namespace
-
-core::LiveGains live_gains(const Config& config) {
-  const core::ControllerParams p = config.controller_params();
-  core::LiveGains g;
-  g.impedance = p.impedance;
-  g.impedance_steps = core::impedance_steps(p.impedance, p.period_s);
-  g.scale_position = p.mapping.scale_position;
-  g.scale_rotation = p.mapping.scale_rotation;
-  g.wrench_cutoff_hz = p.wrench.cutoff_hz;
-  g.force_deadband_N = p.wrench.force_deadband_N;
-  g.torque_deadband_Nm = p.wrench.torque_deadband_Nm;
-  g.force_limit_N = p.safety.force_limit_N;
-  return g;
-}
 
 LiveTuning::LiveTuning(TeleopTick& tick, Config in_force, ConfigSource source, double timeout_s)
     : tick_(tick),

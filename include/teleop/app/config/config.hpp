@@ -27,9 +27,6 @@ struct Config {
   CalibrationConfig calibration;          ///< calibration.*
   LogConfig log;                          ///< log.*
   DdsConfig dds;                          ///< dds.*
-
-  /// The controller's parameters, assembled from the sections that carry them.
-  [[nodiscard]] core::ControllerParams controller_params() const;
 };
 
 /// Every top-level section, in the order they are printed.

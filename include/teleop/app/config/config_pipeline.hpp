@@ -9,6 +9,7 @@
 
 #include <teleop/app/config/config_compensation.hpp>
 #include <teleop/app/config/config_visitor.hpp>
+#include <teleop/app/config/tick_options.hpp>
 #include <teleop/core/controller.hpp>
 #include <teleop/core/master_sample_check.hpp>
 #include <teleop/io/udp/master_datagram.hpp>
@@ -27,7 +28,7 @@ struct MasterConfig {
   core::MasterSpace space{core::MasterSpace::kCartesian};  ///< cartesian | joint
   int joint{1};  ///< joint space: the driven joint, 1 … 6 (the reference's value in rad)
   /// The slave follows only while the master's enable (deadman) button is pressed.
-  bool require_enable{false};
+  bool require_enable{TickOptions{}.require_master_enable};
 };
 
 /// compensation: Eq. 8 per base axis with its own coefficient table, and the reversal boost.

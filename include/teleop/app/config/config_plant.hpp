@@ -8,11 +8,13 @@
 #include <optional>
 
 #include <teleop/app/config/config_visitor.hpp>
-#include <teleop/app/report/tracking_statistics.hpp>
 #include <teleop/core/transmission.hpp>
 #include <teleop/hw/device_spec.hpp>  // the simulator's parameter structs
 
 namespace teleop::app {
+
+/// The tracking score's "has moved" (TrackingStatistics): 10 µm.
+inline constexpr double kDefaultMotionThreshold_m = 1e-5;
 
 struct PlantConfigurationChange {
   bool enabled{false};  ///< schedule the bend change
@@ -44,11 +46,5 @@ struct PlantConfig {
 };
 
 void visit_plant(ConfigVisitor& v, PlantConfig& c);
-
-/// The plant's parameters: the motors' lag and speed and the drive's ratio come from their own
-/// sections; the resting pose at start is initial_q_rad, or home_q_rad when it is not given.
-[[nodiscard]] hw::sim::TendonSheathPlantParams plant_params(
-    const PlantConfig& plant, double motor_time_constant_s, double motor_max_velocity_rad_s,
-    const core::TransmissionParams& transmission, const JointVector& home_q_rad);
 
 }  // namespace teleop::app

@@ -11,7 +11,8 @@
 #include <teleop/app/config/config_pipeline.hpp>
 #include <teleop/app/config/config_plant.hpp>
 #include <teleop/app/config/config_visitor.hpp>
-#include <teleop/app/runtime/fixed_rate_loop.hpp>
+#include <teleop/app/config/loop_options.hpp>
+#include <teleop/app/config/tick_options.hpp>
 #include <teleop/core/controller.hpp>
 #include <teleop/core/reference_signal.hpp>
 #include <teleop/hw/device_spec.hpp>
@@ -61,7 +62,8 @@ struct ControllerConfig {
   double profile_velocity_rad_s{core::ReversalBoostParams{}.profile_velocity_rad_s};
   /// motor profile acceleration, 0 = the highest [rad/s²]
   double profile_acceleration_rad_s2{core::ReversalBoostParams{}.profile_acceleration_rad_s2};
-  bool autostart{true};              ///< the first start without a command (not after a fault)
+  bool autostart{
+      TickOptions{}.autostart};      ///< the first start without a command (not after a fault)
   core::HomingParams homing;         ///< the bounded move to the home pose
   core::JogParams jog;               ///< the jog of one joint
   ReducedSpeedConfig reduced_speed;  ///< the reduced-speed mode
@@ -112,7 +114,7 @@ struct HardwareConfig {
 struct SafetyConfig {
   bool torque_off_on_stop{true};  ///< turn motor torque off when the daemon stops
   /// failed reads/writes in a row before a fault (TickOptions' default too)
-  int max_consecutive_hw_errors{10};
+  int max_consecutive_hw_errors{TickOptions{}.max_consecutive_hw_errors};
   core::SafetyParams limits;  ///< the controller's safety monitor
 };
 

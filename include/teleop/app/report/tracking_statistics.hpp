@@ -22,11 +22,10 @@
 #include <cstddef>
 #include <limits>
 
+#include <teleop/app/config/config_plant.hpp>  // kDefaultMotionThreshold_m
 #include <teleop/core/types.hpp>
 
 namespace teleop::app {
-
-inline constexpr double kDefaultMotionThreshold_m = 1e-5;  ///< "has moved": 10 µm
 
 /// Reversal searches that can run at once. A reference has one top a period, so one search
 /// runs at a time; a top while all are busy is scored as an extreme but not as a reversal.

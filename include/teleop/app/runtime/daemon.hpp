@@ -20,13 +20,14 @@
 
 #include <teleop/app/config/command_line.hpp>
 #include <teleop/app/config/config.hpp>
+#include <teleop/app/config/validate.hpp>
+#include <teleop/app/report/experiment_scoring.hpp>
+#include <teleop/app/report/run_summary.hpp>
 #include <teleop/app/runtime/daemon_commands.hpp>
 #include <teleop/app/runtime/dds_node.hpp>
 #include <teleop/app/runtime/fixed_rate_loop.hpp>
 #include <teleop/app/runtime/hardware.hpp>
-#include <teleop/app/report/run_summary.hpp>
 #include <teleop/app/runtime/teleop_tick.hpp>
-#include <teleop/app/config/validate.hpp>
 #include <teleop/core/controller.hpp>
 #include <teleop/core/master_source.hpp>
 #include <teleop/io/telemetry_log.hpp>
@@ -42,7 +43,8 @@ inline constexpr int kExitInternal = 1;  ///< an unexpected exception (a bug)
 
 class Daemon {
  public:
-  Daemon(CommandLine cli, LoadedConfig config);
+  /// scoring: the run's scores (experiment_scoring()), fed by the telemetry log; none by default.
+  Daemon(CommandLine cli, LoadedConfig config, RunScoring scoring = {});
   ~Daemon();
   Daemon(const Daemon&) = delete;
   Daemon& operator=(const Daemon&) = delete;
@@ -65,8 +67,6 @@ class Daemon {
   }
 
  private:
-  /// The joint-space run's scoring (summary section joint_tracking), fed by the log's writer.
-  io::TelemetryLog::Observer joint_tracking_observer(const Config& c);
   void make_commands();
   void watch_reload_requests(const std::stop_token& stop);
   void start_dds_node();
@@ -89,21 +89,5 @@ class Daemon {
   double wall_time_s_{0.0};
   std::vector<std::string> device_warnings_;  // the drivers' set-up warnings, for the summary
 };
-
-/// First thing in main(): a closed fd 0/1/2 gets /dev/null, the stop handlers are installed and
-/// SIGPIPE/SIGXFSZ ignored. Returns false when stdout was closed.
-[[nodiscard]] bool prepare_process();
-
-/// The URDF named by robot.urdf; a UrdfError becomes a ConfigError located at that key.
-[[nodiscard]] core::KinematicModel load_robot_model(const LoadedConfig& config);
-
-/// --check-config: validate() (every check a run makes before its first tick), then prints the
-/// merged, resolved config as YAML on out and what only a run with the hardware checks (no
-/// calibration recorded) as notes on err; returns the exit code.
-[[nodiscard]] int check_config(const CommandLine& cli, const LoadedConfig& loaded_config,
-                               std::ostream& out, std::ostream& err);
-
-/// The catch-all of main(): prints one line for the exception on err, returns the exit code.
-[[nodiscard]] int report_fatal(const std::exception_ptr& error, std::ostream& err) noexcept;
 
 }  // namespace teleop::app

@@ -19,13 +19,6 @@
 
 namespace teleop::app {
 
-/// dds.* as the io layer takes it, the config file resolved (absent: the shipped loopback
-/// config beside the config file).
-[[nodiscard]] io::dds::DdsOptions dds_options(const LoadedConfig& config);
-
-/// The DDS node runs: dds.enabled or master.source: dds.
-[[nodiscard]] bool dds_wanted(const Config& config) noexcept;
-
 class DdsNode {
  public:
   /// Throws ConfigError at dds.config_file / dds.domain when DDS cannot start. overruns is the

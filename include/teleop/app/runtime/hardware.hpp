@@ -1,10 +1,9 @@
 #pragma once
-// The app's side of the hardware: its config (hardware.*, safety, the drive, the start pose)
-// turned into the hw layer's DeviceSpec. The devices, their lifecycle and the factory are hw's
-// (teleop/hw/hardware.hpp, teleop/hw/device_factory.hpp); the app sees them only through the
-// interfaces, never through a driver's header.
+// The app's side of the hardware: the devices the config describes (its DeviceSpec is
+// domain_params.hpp's device_spec()), built by hw's factory. The devices, their lifecycle and the
+// factory are hw's (teleop/hw/hardware.hpp, teleop/hw/device_factory.hpp); the app sees them only
+// through the interfaces, never through a driver's header.
 
-#include <array>
 #include <memory>
 
 #include <teleop/app/config/config.hpp>
@@ -15,17 +14,6 @@
 namespace teleop::app {
 
 using hw::Hardware;
-
-/// The rig the config describes.
-[[nodiscard]] hw::DeviceSpec device_spec(const Config& config);
-
-/// Which motors need extended position mode: those whose angle over their joint's URDF range
-/// leaves position mode's one turn.
-[[nodiscard]] std::array<bool, kJointCount> extended_position(const Config& config,
-                                                              const core::KinematicModel& model);
-
-/// The rig for this arm: device_spec(config) with extended_position().
-[[nodiscard]] hw::DeviceSpec device_spec(const Config& config, const core::KinematicModel& model);
 
 /// make_spec_hardware(device_spec(config, model), model).
 [[nodiscard]] std::unique_ptr<Hardware> make_hardware(const Config& config,

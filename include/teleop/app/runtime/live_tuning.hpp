@@ -47,8 +47,4 @@ class LiveTuning {
   std::uint64_t sequence_{0};
 };
 
-/// The live gains a config carries, for a tick of period_s (throws std::invalid_argument for an
-/// impedance no step could run with).
-[[nodiscard]] core::LiveGains live_gains(const Config& config);
-
 }  // namespace teleop::app

@@ -13,28 +13,20 @@
 #include <atomic>
 #include <cstdint>
 
+#include <teleop/app/config/tick_options.hpp>
 #include <teleop/app/runtime/fault.hpp>
 #include <teleop/app/runtime/fixed_rate_loop.hpp>
-#include <teleop/app/runtime/hardware.hpp>
 #include <teleop/app/runtime/state_machine.hpp>
 #include <teleop/core/controller.hpp>
 #include <teleop/core/latest_value.hpp>
 #include <teleop/core/master_source.hpp>
+#include <teleop/hw/hardware.hpp>
 #include <teleop/io/telemetry_log.hpp>
 #include <teleop/io/telemetry_tap.hpp>
 
 namespace teleop::app {
 
-struct TickOptions {
-  double period_s{0.001};  ///< tick period, the step of the simulated devices [s]
-  bool autostart{
-      ControllerConfig{}.autostart};  ///< the first start without a command (never after a fault)
-  bool stop_on_fault{false};          ///< end the run when a fault latches (--fast)
-  /// failed reads/writes in a row that latch a fault
-  int max_consecutive_hw_errors{SafetyConfig{}.max_consecutive_hw_errors};
-  /// The master's enable button counts (master.require_enable); otherwise it is not looked at.
-  bool require_master_enable{MasterConfig{}.require_enable};
-};
+using hw::Hardware;
 
 class TeleopTick final : public TickHandler {
  public:

@@ -1,0 +1,77 @@
+// Which of the papers' scores a run gets, from its config (experiment_scoring.hpp).
+
+#include <memory>
+
+#include <teleop/app/report/boost_section.hpp>
+#include <teleop/app/report/compliance_statistics.hpp>
+#include <teleop/app/report/experiment_scoring.hpp>
+#include <teleop/app/report/joint_tracking_statistics.hpp>
+#include <teleop/app/report/tracking_section.hpp>
+
+namespace teleop::app {
+
+namespace {
+
+/// The joint-space run (summary section joint_tracking).
+void score_joint_tracking(const Config& c, std::uint8_t following_state, RunScoring& scoring) {
+  JointTrackingParams p;
+  p.joint = c.master.joint - 1;
+  p.settle_s = c.hardware.plant.tracking.settle_s;
+  if (c.hardware.plant.configuration_change.enabled) {
+    p.change_s = c.hardware.plant.configuration_change.time_s;
+  }
+  auto stats = std::make_shared<JointTrackingStatistics>(p);
+  scoring.sections.emplace_back([stats] { return joint_tracking_section(stats->compute()); });
+  const auto j = static_cast<Eigen::Index>(p.joint);
+  scoring.observer = [stats, j, following_state](const io::TelemetrySample& sample) {
+    if (sample.state != following_state) return;
+    stats->add(sample.time_s, sample.q_reference_rad[j], sample.q_true_rad[j]);
+  };
+}
+
+}  // namespace
+
+RunScoring experiment_scoring(const Config& c, std::uint8_t following_state) {
+  RunScoring scoring;
+  // A simulated run with a moving reference is scored against the plant's ground truth, off
+  // the loop thread: the log's writer hands each sample to the statistics.
+  const bool scored = c.hardware.motors.driver == MotorDriver::kSim &&
+                      c.hardware.plant.tracking.enabled &&
+                      c.reference.waveform != core::Waveform::kHold;
+  if (!scored) return scoring;
+  if (c.master.space == core::MasterSpace::kJoint) {
+    score_joint_tracking(c, following_state, scoring);
+    return scoring;
+  }
+  auto tracking = std::make_shared<TrackingStatistics>(
+      c.reference.base_axis, c.reference.angular_frequency_rad_s,
+      c.hardware.plant.tracking.motion_threshold_m);
+  // The impedance runs are also scored for compliance (Fig. 7(e-f)).
+  std::shared_ptr<ComplianceStatistics> compliance;
+  if (c.impedance.enabled) {
+    compliance = std::make_shared<ComplianceStatistics>(c.reference.base_axis,
+                                                        c.reference.angular_frequency_rad_s);
+    scoring.sections.emplace_back(
+        [compliance] { return compliance_section(compliance->compute()); });
+  }
+  // A run with the reversal boost says how often it acted.
+  std::shared_ptr<BoostCount> boost;
+  if (core::runs_static(c.compensation.mode) && c.compensation.reversal.enabled) {
+    boost = std::make_shared<BoostCount>();
+    scoring.sections.emplace_back([boost] { return boost_section(*boost); });
+  }
+  scoring.observer = [tracking, compliance, boost,
+                      following_state](const io::TelemetrySample& sample) {
+    const bool following = sample.state == following_state;
+    tracking->add(sample.time_s, sample.reference_m, sample.base_p_tool_true_m, following);
+    if (boost) boost->add(sample.boosting, following);
+    if (compliance && following) {
+      compliance->add(sample.time_s, sample.reference_m, sample.base_p_tool_true_m,
+                      sample.environment_force_N);
+    }
+  };
+  scoring.sections.emplace_back([tracking] { return tracking_section(tracking->compute()); });
+  return scoring;
+}
+
+}  // namespace teleop::app
