@@ -1,7 +1,12 @@
 # app, split by what it does; dependencies point one way: runtime → report → config → (core, hw,
-# io, model). Each layer links only the ones below it, and test/app_layering.cmake fails the
-# build's tests when a file in config/ or report/ includes a layer above it.
-#
+# io, model). Each layer links only the ones below it, and an include that points up fails the
+# build: teleop_config waits for test/app_layering.cmake's grep (also the ctest
+# teleop_app_layering).
+add_custom_target(teleop_app_layering_check
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${TELEOP_SOURCE_DIR}
+          -P ${TELEOP_SOURCE_DIR}/test/app_layering.cmake
+  COMMENT "app layers include one way: runtime → report → config" VERBATIM)
+
 # config: the schema, the YAML reader and writers, validate(), the config → domain parameters.
 teleop_library(teleop_config SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/config/*.cpp
   PUBLIC teleop_core teleop_model teleop_hw teleop_io teleop_dds
@@ -11,6 +16,7 @@ target_compile_definitions(teleop_config PRIVATE TELEOP_VERSION="${PROJECT_VERSI
   # (bin/../share/teleop/config), else the source tree's.
   TELEOP_CONFIG_INSTALL_SUBDIR="${TELEOP_INSTALL_DATADIR}/config"
   TELEOP_SOURCE_CONFIG_DIR="${TELEOP_SOURCE_DIR}/config")
+add_dependencies(teleop_config teleop_app_layering_check)
 # report: the run summary and the papers' experiments scored, handed to the daemon.
 teleop_library(teleop_report SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp
   PUBLIC teleop_config teleop_io)

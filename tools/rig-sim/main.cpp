@@ -16,6 +16,7 @@
 #include <teleop/app/config/config.hpp>
 #include <teleop/app/config/config_plant.hpp>
 #include <teleop/app/config/domain_params.hpp>
+#include <teleop/app/config/robot_model.hpp>
 #include <teleop/app/runtime/daemon.hpp>
 #include <teleop/hw/motor_ticks.hpp>
 

@@ -11,7 +11,7 @@
 
 #include <Eigen/Geometry>
 
-#include <teleop/app/runtime/master_input.hpp>
+#include <teleop/app/config/replay_file.hpp>
 #include <teleop/io/dds/master_publisher.hpp>
 
 #include "status.hpp"
