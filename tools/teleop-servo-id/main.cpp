@@ -21,6 +21,7 @@
 #include <teleop/app/config/robot_model.hpp>
 #include <teleop/app/runtime/daemon.hpp>
 #include <teleop/app/runtime/hardware.hpp>
+#include <teleop/app/runtime/startup.hpp>
 #include <teleop/core/transmission.hpp>
 #include <teleop/hw/device_spec.hpp>
 
