@@ -157,6 +157,7 @@ if(sanitizer_runs AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
     TESTS "\\." TIMEOUT 900 WRAPPER ${aslr}
     ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1 second_deadlock_stack=1 suppressions=${CMAKE_CURRENT_SOURCE_DIR}/seams/tsan.supp")
   endif()
+endif()
 
 # The fault matrix (docs/fault-matrix.md): one test per row, teleopd through the real drivers
 # against rig-sim, each checked on rig-sim's wire record of what the motors received. A row runs
@@ -177,3 +178,6 @@ if(TARGET teleop_fault_matrix_tests)
   set_tests_properties(fault_matrix_doc PROPERTIES FIXTURES_REQUIRED fault_matrix
     LABELS fault_matrix)
 endif()
+# The app's layers include one way (runtime → report → config): a grep over the sources.
+add_test(NAME teleop_app_layering
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${TELEOP_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/app_layering.cmake)

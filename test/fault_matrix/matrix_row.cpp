@@ -8,8 +8,8 @@
 
 #include <gtest/gtest.h>
 
-#include <teleop/app/config.hpp>
-#include <teleop/app/daemon.hpp>
+#include <teleop/app/config/config.hpp>
+#include <teleop/app/config/robot_model.hpp>
 #include <teleop/core/controller_status.hpp>
 #include <teleop/core/transmission.hpp>
 #include <teleop/hw/motor_ticks.hpp>

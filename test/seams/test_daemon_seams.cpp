@@ -14,7 +14,7 @@
 
 #include <gtest/gtest.h>
 
-#include <teleop/app/dds_node.hpp>
+#include <teleop/app/runtime/dds_node.hpp>
 #include <teleop/io/dds/command_client.hpp>
 #include <teleop/io/dds/dds_master_source.hpp>
 #include <teleop/io/dds/topic_echo.hpp>

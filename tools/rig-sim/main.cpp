@@ -13,9 +13,11 @@
 
 #include <CLI/CLI.hpp>
 
-#include <teleop/app/config.hpp>
-#include <teleop/app/config_plant.hpp>
-#include <teleop/app/daemon.hpp>
+#include <teleop/app/config/config.hpp>
+#include <teleop/app/config/config_plant.hpp>
+#include <teleop/app/config/domain_params.hpp>
+#include <teleop/app/config/robot_model.hpp>
+#include <teleop/app/runtime/daemon.hpp>
 #include <teleop/core/transmission.hpp>
 #include <teleop/hw/motor_ticks.hpp>
 #include <teleop/hw/rig_sim/rig_sim.hpp>

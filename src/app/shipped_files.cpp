@@ -1,9 +1,0 @@
-#include <teleop/app/shipped_files.hpp>
-
-namespace teleop::app {
-
-std::string shipped_config(const std::string& name) {
-  return io::shipped_config(name);
-}
-
-}  // namespace teleop::app
