@@ -118,7 +118,7 @@ add_subdirectory(soak)
 # The cross-thread seams with the real classes (the loop ↔ the DYNAMIXEL bus thread, the DDS
 # threads, the log writer, the command callers): ordinary tests here, the TSan run's point below.
 teleop_test(teleop_seam_tests SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/seams/*.cpp
-  LIBS teleop_app teleop_hw_rig_sim teleop_dds_msgs CycloneDDS::ddsc)
+  LIBS teleop_app teleop_hw_rig_sim teleop_dds_client teleop_dds_msgs CycloneDDS::ddsc)
 
 # ASan + UBSan and TSan, started by this ctest (CI's one command), each a sanitized copy of the
 # project built for the targets it runs: docs/development.md, Sanitizers, says what each covers,
