@@ -10,6 +10,7 @@ packages=(
   cyclonedds-dev cyclonedds-tools libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev
   python3 python3-matplotlib
+  clang-14 libfuzzer-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do

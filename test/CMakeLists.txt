@@ -112,3 +112,27 @@ teleop_test(teleop_servo_id_tests SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/servo_id/*
 if(TARGET teleop_servo_id_tests)
   add_dependencies(teleop_servo_id_tests teleop-servo-id rig-sim)
 endif()
+# libFuzzer targets for the parsers (docs/fuzzing.md): fuzz_build configures and builds
+# test/fuzz's own clang-14 project (only the parsers' sources, under ASan + UBSan) in fuzz/;
+# each fuzz_<target> then runs for a bounded time over its seed corpus (test/fuzz/<target>/)
+# and fails on any crash, sanitizer report or broken invariant. Without clang-14 or
+# libfuzzer-14-dev (scripts/bootstrap.sh installs both) they are skipped, saying so. One fuzzer
+# at a time (RESOURCE_LOCK): a second core stays for the tests that run in real time.
+set(TELEOP_FUZZ_SECONDS 20 CACHE STRING "How long ctest runs each fuzz target [s]")
+set(fuzz_dir ${CMAKE_BINARY_DIR}/fuzz)
+add_test(NAME fuzz_build
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/build_fuzzers.sh ${TELEOP_SOURCE_DIR} ${fuzz_dir})
+set_tests_properties(fuzz_build PROPERTIES FIXTURES_SETUP fuzzers SKIP_RETURN_CODE 77
+  TIMEOUT 900)
+foreach(target dynamixel_status rdt_record master_datagram master_sample config_loader)
+  set(more_corpus)
+  if(target STREQUAL config_loader)
+    set(more_corpus ${TELEOP_SOURCE_DIR}/config)  # every shipped config, as it is now
+  endif()
+  add_test(NAME fuzz_${target}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzer.sh ${fuzz_dir}/fuzz_${target}
+            ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${target} ${fuzz_dir}/run/${target}
+            ${TELEOP_FUZZ_SECONDS} ${more_corpus})
+  set_tests_properties(fuzz_${target} PROPERTIES FIXTURES_REQUIRED fuzzers SKIP_RETURN_CODE 77
+    RESOURCE_LOCK fuzzer TIMEOUT 300 LABELS fuzz)
+endforeach()

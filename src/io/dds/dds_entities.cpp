@@ -82,10 +82,6 @@ void to_ros_time(double seconds, int32_t& sec, uint32_t& nanosec) noexcept {
   nanosec = static_cast<uint32_t>(std::min(999999999.0, std::round((seconds - whole) * 1e9)));
 }
 
-double from_ros_time(int32_t sec, uint32_t nanosec) noexcept {
-  return static_cast<double>(sec) + static_cast<double>(nanosec) * 1e-9;
-}
-
 double wall_time_s() noexcept {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }

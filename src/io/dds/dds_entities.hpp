@@ -104,7 +104,6 @@ enum class TopicQos {
 
 /// A ROS 2 builtin_interfaces/Time from seconds since the epoch.
 void to_ros_time(double seconds, int32_t& sec, uint32_t& nanosec) noexcept;
-[[nodiscard]] double from_ros_time(int32_t sec, uint32_t nanosec) noexcept;
 /// The wall clock (ROS time) [s since the epoch].
 [[nodiscard]] double wall_time_s() noexcept;
 

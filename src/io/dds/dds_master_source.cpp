@@ -4,13 +4,13 @@
 
 #include "dds_entities.hpp"
 #include "geometry_msgs.h"
+#include "master_message.hpp"
 #include "sensor_msgs.h"
 
 namespace teleop::io::dds {
 namespace {
 
 constexpr dds_duration_t kStopPoll = DDS_MSECS(100);  // how soon a stop is seen at the latest
-constexpr std::uint32_t kMaxButtons = 32;             // bits of MasterSample::buttons
 
 double steady_s() noexcept {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -70,13 +70,12 @@ bool DdsMasterSource::take_poses() noexcept {
   bool accepted_any = false;
   const bool ok = detail::take_each<geometry_msgs_msg_dds__PoseStamped_>(
       readers_->pose, [&](const geometry_msgs_msg_dds__PoseStamped_& msg) {
-        core::RawMasterSample raw;
-        raw.stamp_s = detail::from_ros_time(msg.header.stamp.sec, msg.header.stamp.nanosec);
-        raw.position_m = {msg.pose.position.x, msg.pose.position.y, msg.pose.position.z};
-        raw.quaternion_xyzw = {msg.pose.orientation.x, msg.pose.orientation.y,
-                               msg.pose.orientation.z, msg.pose.orientation.w};
-        raw.clutch = latest_.sample.clutch;
-        raw.buttons = latest_.sample.buttons;
+        const core::RawMasterSample raw =
+            detail::raw_master_pose(msg.header.stamp.sec, msg.header.stamp.nanosec,
+                                    {msg.pose.position.x, msg.pose.position.y, msg.pose.position.z},
+                                    {msg.pose.orientation.x, msg.pose.orientation.y,
+                                     msg.pose.orientation.z, msg.pose.orientation.w},
+                                    latest_.sample);
         core::MasterSample accepted = latest_.sample;
         if (check_.update(raw, detail::wall_time_s(), accepted) != core::MasterReject::kNone) {
           return;
@@ -95,14 +94,10 @@ bool DdsMasterSource::take_buttons() noexcept {
   bool changed = false;
   const bool ok = detail::take_each<sensor_msgs_msg_dds__Joy_>(
       readers_->buttons, [&](const sensor_msgs_msg_dds__Joy_& msg) {
-        // Without buttons[0] there is no clutch state to take: refused, counted.
-        if (msg.buttons._length == 0 || msg.buttons._length > kMaxButtons) {
-          ++malformed_;
-          return;
-        }
         std::uint32_t bits = 0;
-        for (std::uint32_t b = 0; b < msg.buttons._length; ++b) {
-          if (msg.buttons._buffer[b] != 0) bits |= 1U << b;
+        if (!detail::joy_button_bits({msg.buttons._buffer, msg.buttons._length}, bits)) {
+          ++malformed_;  // no clutch state to take, or more buttons than bits: refused, counted
+          return;
         }
         latest_.sample.clutch = (bits & core::kMasterButtonClutch) != 0;
         latest_.sample.enabled = (bits & core::kMasterButtonEnable) != 0;
