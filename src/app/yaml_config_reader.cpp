@@ -4,6 +4,9 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <sstream>
+
+#include <yaml-cpp/eventhandler.h>
 
 #include <teleop/model/regular_file.hpp>
 
@@ -90,6 +93,49 @@ int document_line(const YAML::Node& doc, std::string_view text, int after_line) 
   return mark;
 }
 
+// yaml-cpp 0.7 (Debian 12's) loops for ever in LoadAll, allocating until the process is killed,
+// on a document that opens with a token no node starts with (a ',' at the top: jbeder/yaml-cpp
+// #1040, fixed upstream after 0.8.0): its parser reports a document each call without consuming a
+// byte. This reads the documents' starts first; the mark of a start that did not move is
+// returned (null when every document moved on).
+class DocumentStarts final : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    stalled_ = started_ && mark.pos == last_.pos;
+    started_ = true;
+    last_ = mark;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+  [[nodiscard]] bool stalled() const noexcept { return stalled_; }
+  [[nodiscard]] const YAML::Mark& last() const noexcept { return last_; }
+
+ private:
+  bool started_{false};
+  bool stalled_{false};
+  YAML::Mark last_{YAML::Mark::null_mark()};
+};
+
+/// The mark where yaml-cpp's parser stops moving, or a null mark when it reads to the end.
+YAML::Mark stalled_document(const std::string& text) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts starts;
+  while (parser.HandleNextDocument(starts)) {
+    if (starts.stalled()) return starts.last();
+  }
+  return YAML::Mark::null_mark();
+}
+
 }  // namespace
 
 std::string printable_excerpt(std::string_view text, std::size_t max_chars) {
@@ -120,14 +166,21 @@ std::string read_config_text(const std::string& path) {
 
 YAML::Node parse_config_document(const std::string& path, const std::string& text) {
   std::vector<YAML::Node> documents;
+  const auto syntax_error = [&](const YAML::Mark& mark, const std::string& what) {
+    const int line = mark.is_null() ? 0 : mark.line;
+    const std::string_view shown = source_line(text, line);
+    return ConfigError(
+        path + ":" + std::to_string(line + 1), "(yaml)", "syntax error: " + what,
+        shown.empty() ? std::string("\"\"") : printable_excerpt(shown, kMaxSourceExcerpt));
+  };
   try {
+    if (const YAML::Mark stall = stalled_document(text); !stall.is_null()) {
+      throw syntax_error(stall,
+                         "no YAML node starts at column " + std::to_string(stall.column + 1));
+    }
     documents = YAML::LoadAll(text);
   } catch (const YAML::ParserException& e) {
-    const int line = e.mark.is_null() ? 0 : e.mark.line;
-    const std::string_view shown = source_line(text, line);
-    throw ConfigError(
-        path + ":" + std::to_string(line + 1), "(yaml)", "syntax error: " + e.msg,
-        shown.empty() ? std::string("\"\"") : printable_excerpt(shown, kMaxSourceExcerpt));
+    throw syntax_error(e.mark, e.msg);
   }
   if (documents.size() > 1) {
     const int first = document_line(documents[0], text, 0);

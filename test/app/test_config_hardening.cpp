@@ -12,6 +12,7 @@
 #include <string>
 #include <sys/stat.h>
 #include <tuple>
+#include <unistd.h>
 #include <vector>
 
 #include <gmock/gmock.h>
@@ -118,6 +119,29 @@ TEST_F(ConfigHardening, SyntaxErrorsQuoteAShortPrintableExcerpt) {
                                        std::string(2000, '\x7f') + ": 1\n");
   EXPECT_THAT(bin_msg, HasSubstr(":10: (yaml): syntax error"));
   EXPECT_THAT(bin_msg, HasSubstr("(got \\x01\\x02\\xff\\xfe\\x7f"));
+}
+
+// Found by fuzzing (docs/fuzzing.md, config_loader): a file whose document opens with ',' made
+// yaml-cpp 0.7's LoadAll loop for ever, allocating until the process was killed (teleopd at
+// start, or mid-run on a reload). Run in a child with a watchdog, which ends a loop that never
+// returns; the child exits 0 only with the expected one-line error.
+TEST_F(ConfigHardening, ADocumentOpeningWithACommaIsASyntaxErrorNotAHang) {
+  for (const std::string text : {",\n", "# a comment\n,*\n", ", te_h*05\n"}) {
+    std::ofstream(path_, std::ios::binary) << text;
+    EXPECT_EXIT(
+        {
+          ::alarm(20);
+          const std::string msg = error_at(path_);
+          const bool expected =
+              msg.rfind(path_ + ":", 0) == 0 &&
+              msg.find(": (yaml): syntax error: no YAML node starts at column 1") !=
+                  std::string::npos;
+          std::fprintf(stderr, "%s\n", msg.c_str());
+          std::exit(expected ? 0 : 1);
+        },
+        ::testing::ExitedWithCode(0), "syntax error")
+        << text;
+  }
 }
 
 TEST_F(ConfigHardening, HugeAndBinaryValuesAreQuotedShortAndPrintable) {
