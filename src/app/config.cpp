@@ -17,8 +17,9 @@ ConfigError::ConfigError(const std::string& origin, std::string_view key, std::s
     : std::runtime_error(
           origin + ": " +
           (key.empty() ? "" : detail::printable_excerpt(key, detail::kMaxGotShown) + ": ") +
-          std::string(reason) + " (got " + detail::printable_excerpt(got, detail::kMaxGotShown) +
-          ")"),
+          // The reason may quote the user's text (a --set key's parts): kept on one line too.
+          detail::printable_excerpt(reason, detail::kMaxReasonShown) + " (got " +
+          detail::printable_excerpt(got, detail::kMaxGotShown) + ")"),
       key_(key) {}
 
 std::string KeyOrigins::of(const std::string& key) const {

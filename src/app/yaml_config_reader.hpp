@@ -97,6 +97,8 @@ class YamlConfigReader final : public ConfigVisitor {
 inline constexpr std::size_t kMaxConfigBytes = std::size_t{1} << 20;
 /// The longest value an error message quotes after "got", and the longest key [characters].
 inline constexpr std::size_t kMaxGotShown = 120;
+/// The longest reason an error message gives [characters] (every fixed one is far shorter).
+inline constexpr std::size_t kMaxReasonShown = 400;
 /// The longest excerpt of the source line a syntax error quotes [characters].
 inline constexpr std::size_t kMaxSourceExcerpt = 40;
 

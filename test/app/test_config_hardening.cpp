@@ -144,6 +144,15 @@ TEST_F(ConfigHardening, ADocumentOpeningWithACommaIsASyntaxErrorNotAHang) {
   }
 }
 
+// Found by fuzzing too: a --set key's part is quoted in the reason ("has no item ..."), and a
+// newline in it broke the error over two lines.
+TEST_F(ConfigHardening, ASetKeysPartQuotedInTheReasonStaysOnOneLine) {
+  const std::string msg =
+      error_of(std::string(kValid) + "controller:\n  home_q_rad: [0, 0, 0, 0, 0, 0]\n",
+               {"controller.home_q_rad.1\nx=0"});
+  EXPECT_THAT(msg, HasSubstr("controller.home_q_rad has no item 1\\x0ax"));
+}
+
 TEST_F(ConfigHardening, HugeAndBinaryValuesAreQuotedShortAndPrintable) {
   EXPECT_THAT(error_of(std::string(kValid) + "log:\n  " + std::string(1000, 'k') + ": 1\n"),
               HasSubstr(": log." + std::string(100, 'k')));
