@@ -240,7 +240,7 @@ TEST(Controller, ANonFiniteXfIsItsOwnFaultAndHoldsTheLastGoal) {
   in.wrench_fresh = true;
   ControllerOutput out;
   at_time(sine(), 0.0, in);
-  ASSERT_EQ(c.update(in, out), ControllerStatus::kOk);
+  ASSERT_EQ(c.update(in, out), Progress::kOk);
   JointVector held = out.motor_goal_rad;
 
   LiveGains gains;
@@ -251,7 +251,7 @@ TEST(Controller, ANonFiniteXfIsItsOwnFaultAndHoldsTheLastGoal) {
   c.retune(gains);
   at_time(sine(), kDt, in);
   ControllerStatus status = c.update(in, out);  // the NaN reaches the velocity
-  if (status == ControllerStatus::kOk) {
+  if (status == Progress::kOk) {
     held = out.motor_goal_rad;
     at_time(sine(), 2 * kDt, in);
     status = c.update(in, out);  // and X_f

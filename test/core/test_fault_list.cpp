@@ -57,6 +57,7 @@ TEST(FaultList, TheTelemetryCodesAreTheLogsAndDistinct) {
       {Fault::kInvalidGoal, 13},
       {Progress::kJogging, 14},
       {Progress::kJogged, 15},
+      {Fault::kInvalidImpedance, 17},  // new since: an unused code
   };
   for (const auto& [status, code] : kLogged) EXPECT_EQ(status.code(), code) << to_string(status);
 

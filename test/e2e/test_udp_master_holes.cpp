@@ -20,7 +20,7 @@
 namespace teleop::e2e {
 namespace {
 
-constexpr double kOk = static_cast<double>(core::ControllerStatus::kOk);
+constexpr double kOk = static_cast<double>(core::Progress::kOk);
 
 class UdpMasterHoles : public ::testing::Test {
  protected:

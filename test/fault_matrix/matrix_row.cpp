@@ -107,7 +107,7 @@ long first_tick_in(const Csv& log, double state) {
 /// tick is not held.
 long master_hold_tick(const Csv& log) {
   const std::size_t c = log.column("controller_status");
-  constexpr auto kStale = static_cast<double>(core::ControllerStatus::kMasterStale);
+  constexpr auto kStale = static_cast<double>(core::Progress::kMasterStale);
   long from = static_cast<long>(log.rows.size());
   while (from > 0 && log.rows[static_cast<std::size_t>(from - 1)][c] == kStale) --from;
   return from == static_cast<long>(log.rows.size()) ? -1 : from;

@@ -55,7 +55,7 @@ teleop_fuzz_target(rdt_record SOURCES rdt_codec.cpp)
 teleop_fuzz_target(master_datagram SOURCES master_datagram.cpp crc32.cpp sequence_window.cpp)
 teleop_fuzz_target(master_sample SOURCES master_message.cpp master_sample_check.cpp
                    operator_command.cpp)
-target_include_directories(fuzz_master_sample PRIVATE ${TELEOP_SOURCE_DIR}/src/io/dds)
+target_include_directories(fuzz_master_sample PRIVATE ${TELEOP_SOURCE_DIR}/src/io/dds/daemon)
 teleop_fuzz_target(config_loader
   SOURCES config.cpp config_*.cpp yaml_config_reader.cpp text_format.cpp app/config/shipped_files.cpp
           io/shipped_files.cpp

@@ -16,8 +16,8 @@
 
 #include <teleop/app/runtime/dds_node.hpp>
 #include <teleop/io/dds/client/command_client.hpp>
-#include <teleop/io/dds/dds_master_source.hpp>
 #include <teleop/io/dds/client/topic_echo.hpp>
+#include <teleop/io/dds/dds_master_source.hpp>
 
 #include "../app/daemon_commands_fixture.hpp"
 #include "../dds/dds_peer.hpp"

@@ -3,8 +3,8 @@
 // and leaves the output untouched; an accepted one encodes back to itself (the reserved bytes
 // as sent: 0) and decodes again to the same bits. Inputs whose first byte is odd are sealed
 // first (magic, version and CRC made right) so the fuzzer also explores what lies past the CRC;
-// the input is then cut into datagrams and passed through the order check (core::SequenceWindow), whose counts only grow
-// and which a replay leaves unchanged.
+// the input is then cut into datagrams and passed through the order check (core::SequenceWindow),
+// whose counts only grow and which a replay leaves unchanged.
 
 #include <algorithm>
 #include <array>
@@ -12,9 +12,9 @@
 #include <cstring>
 #include <limits>
 
+#include <teleop/core/sequence_window.hpp>
 #include <teleop/io/udp/crc32.hpp>
 #include <teleop/io/udp/master_datagram.hpp>
-#include <teleop/core/sequence_window.hpp>
 
 #include "fuzz_support.hpp"
 
