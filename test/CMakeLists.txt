@@ -165,7 +165,7 @@ endif()
 # fault_matrix). Each writes its outcome to bin/fault_matrix/; fault_matrix_doc, after them (a
 # fixture), holds the document's table equal to the table those outcomes make.
 teleop_test(teleop_fault_matrix_tests SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fault_matrix/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/e2e/run_teleopd.cpp LIBS teleop_app
+  ${CMAKE_CURRENT_SOURCE_DIR}/e2e/run_teleopd.cpp LIBS teleop_app teleop_dds_client teleop_dds_msgs CycloneDDS::ddsc
   PROPERTIES LABELS fault_matrix FIXTURES_SETUP fault_matrix TIMEOUT 120)
 if(TARGET teleop_fault_matrix_tests)
   target_include_directories(teleop_fault_matrix_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/e2e)

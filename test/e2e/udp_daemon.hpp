@@ -19,6 +19,7 @@
 #include <teleop/io/udp/master_datagram.hpp>
 #include <teleop/io/udp/udp_master.hpp>
 
+#include "loopback_udp.hpp"
 #include "mini_json.hpp"
 #include "output_checks.hpp"
 #include "run_teleopd.hpp"
@@ -26,30 +27,13 @@
 
 namespace teleop::e2e {
 
-// A UDP port nothing on 127.0.0.1 uses now (the system's pick, released for teleopd).
-inline int free_udp_port() {
-  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  socklen_t n = sizeof a;
-  // NOLINTBEGIN(cppcoreguidelines-pro-type-reinterpret-cast): the sockets API's own casts
-  ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
-  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &n);
-  // NOLINTEND(cppcoreguidelines-pro-type-reinterpret-cast)
-  ::close(fd);
-  return ntohs(a.sin_port);
-}
-
 /// One sender session: datagrams numbered from 1, stamped on this machine's monotonic clock
 /// (the daemon's too, but it shares nothing with the sender: only the stamps' differences count).
 class DatagramSender {
  public:
   DatagramSender(int port, std::uint32_t session)
       : fd_(::socket(AF_INET, SOCK_DGRAM, 0)), session_(session) {
-    to_.sin_family = AF_INET;
-    to_.sin_port = htons(static_cast<std::uint16_t>(port));
-    to_.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    to_ = loopback_address(port);
   }
   ~DatagramSender() { ::close(fd_); }
   DatagramSender(const DatagramSender&) = delete;

@@ -17,20 +17,9 @@
 
 #include <teleop/io/udp/master_datagram.hpp>
 
-namespace teleop::e2e {
+#include "loopback_udp.hpp"
 
-/// A UDP port nothing on 127.0.0.1 uses now (the system's pick, released for teleopd).
-inline int free_udp_port() {
-  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  socklen_t n = sizeof a;
-  ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
-  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &n);
-  ::close(fd);
-  return ntohs(a.sin_port);
-}
+namespace teleop::e2e {
 
 /// One datagram the script sends at time t [s]; nullopt: nothing at this t.
 struct MasterPose {
@@ -42,10 +31,7 @@ using MasterScript = std::function<std::optional<MasterPose>(double t_s, long n)
 /// Sends the script at rate_hz for duration_s (blocking), each session its own sequence.
 inline void send_master(int port, double rate_hz, double duration_s, const MasterScript& script) {
   const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
-  sockaddr_in to{};
-  to.sin_family = AF_INET;
-  to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  to.sin_port = htons(static_cast<std::uint16_t>(port));
+  const sockaddr_in to = loopback_address(port);
   std::array<std::uint32_t, 4> sequence{};
   const auto start = std::chrono::steady_clock::now();
   for (long n = 0;; ++n) {

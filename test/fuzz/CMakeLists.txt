@@ -59,7 +59,7 @@ target_include_directories(fuzz_master_sample PRIVATE ${TELEOP_SOURCE_DIR}/src/i
 teleop_fuzz_target(config_loader
   SOURCES config.cpp config_*.cpp yaml_config_reader.cpp text_format.cpp app/config/shipped_files.cpp
           io/shipped_files.cpp
-          regular_file.cpp compensation_table.cpp
+          regular_file.cpp file_kind.cpp compensation_table.cpp
   LIBS yaml-cpp::yaml-cpp)
 target_compile_definitions(fuzz_config_loader PRIVATE
   TELEOP_CONFIG_INSTALL_SUBDIR="share/teleop/config"

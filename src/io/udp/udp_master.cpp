@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <arpa/inet.h>
 #include <cerrno>
 #include <chrono>
@@ -86,8 +87,10 @@ void UdpMaster::read(double time_s, core::MasterSample& sample) noexcept {
     return;
   }
   sample = latest_;
-  // The same instant in the caller's time: its age is what the watchdog judges.
-  sample.stamp_s = time_s - (monotonic_now_s() - latest_.stamp_s);
+  // The same instant in the caller's time: its age is what the watchdog judges. The stamp is
+  // the sender's, moved by the clock's offset (the fastest delivery of the last second), so a
+  // datagram faster than that one maps a little after its arrival: an age is never negative.
+  sample.stamp_s = time_s - std::max(0.0, monotonic_now_s() - latest_.stamp_s);
 }
 
 void UdpMaster::rescale(double scale_position, double scale_rotation) noexcept {
