@@ -4,7 +4,10 @@
     run_doc_commands.py --source DIR --bin DIR [--list] [--only FILE[:LINE]]
 
 A block is runnable when its fence's info string is `sh runnable` (README.md and docs/*.md);
-`sh runnable timeout=N` gives it N seconds instead of the default 60. Each block runs whole in
+`sh runnable timeout=N` gives it N seconds instead of the default 60; `retry=1` (after the
+timeout) runs a block that failed once more, printing the first failure: only for a block that
+runs the real drivers in real time against rig-sim, which a stall of a shared machine's
+hypervisor (tens of ms, seen on CI's VM) can fault as the bench PC would. Each block runs whole in
 `bash -e -o pipefail`, in a fresh temporary folder holding links to the source tree's config/,
 urdf/ and tools/ (so `config/sim.yaml` resolves as from the repository's root and no output lands
 in the source tree), with --bin first on PATH, as the programs are after an install. Background
@@ -23,13 +26,13 @@ import sys
 import tempfile
 import time
 
-FENCE = re.compile(r"^```sh runnable(?:\s+timeout=(\d+))?\s*$")
+FENCE = re.compile(r"^```sh runnable(?:\s+timeout=(\d+))?(?:\s+retry=(\d))?\s*$")
 DEFAULT_TIMEOUT_S = 60
 
 
 def blocks(path):
-    """(line of the fence, timeout, text) of each runnable block in the file."""
-    found, current, start, timeout = [], None, 0, DEFAULT_TIMEOUT_S
+    """(line of the fence, timeout, retries, text) of each runnable block in the file."""
+    found, current, start, timeout, retries = [], None, 0, DEFAULT_TIMEOUT_S, 0
     with open(path, encoding="utf-8") as f:
         for number, line in enumerate(f, 1):
             if current is None:
@@ -37,8 +40,9 @@ def blocks(path):
                 if m:
                     current, start = [], number
                     timeout = int(m.group(1)) if m.group(1) else DEFAULT_TIMEOUT_S
+                    retries = int(m.group(2)) if m.group(2) else 0
             elif line.startswith("```"):
-                found.append((start, timeout, "".join(current)))
+                found.append((start, timeout, retries, "".join(current)))
                 current = None
             else:
                 current.append(line)
@@ -110,7 +114,7 @@ def main():
     files = [os.path.join(source, "README.md")] + sorted(glob.glob(os.path.join(source, "docs", "*.md")))
     failures, count = [], 0
     for path in files:
-        for line, timeout, text in blocks(path):
+        for line, timeout, retries, text in blocks(path):
             where = f"{os.path.relpath(path, source)}:{line}"
             if args.only and not (where == args.only or where.startswith(args.only + ":")):
                 continue
@@ -119,6 +123,11 @@ def main():
                 print(where)
                 continue
             failure = run_block(source, bin_dir, path, line, timeout, text)
+            for attempt in range(retries):
+                if not failure:
+                    break
+                print(f"RETRY ({attempt + 1} of {retries}) after: " + failure, flush=True)
+                failure = run_block(source, bin_dir, path, line, timeout, text)
             if failure:
                 print("FAIL " + failure, flush=True)
                 failures.append(failure.splitlines()[0])
