@@ -68,7 +68,7 @@ def plot_tracking(plt, run):
     top.plot(t, k.column(1), "k", lw=1.2, label="desired X_s")
     top.plot(t, k.column(2), "b", lw=0.9, label="actuated X_a")
     if run.has_truth:
-        top.plot(t, k.column(3), "r", lw=1.0, label="tool, simulated truth")
+        top.plot(t, k.column(3), "r", lw=1.0, label="measured: the linear encoder (simulated)")
         bottom.plot(t, [d - m for d, m in zip(k.column(1), k.column(3))], "r", lw=0.9,
                     label="error X_s − truth")
     ours, paper = run.section("tracking", "peak_error_m"), run.paper.get("peak_error_m")
@@ -168,7 +168,7 @@ def plot_hysteresis(plt, runs, paper_fig=None, head=None, fits=True):
         dead = run.section("tracking", "reversal_dead_input_m")
         slope = run.phase2.slope if math.isfinite(run.phase2.slope) else None
         if single:
-            label = "tool, simulated truth, after the first cycle"
+            label = "measured: the linear encoder (simulated), after the first cycle"
         elif fits:
             label = f"{run.name}{' (' + mine + ')' if mine else ''}: " + vs_paper(
                 "slope", slope, run.paper.get("phase2_slope"), lambda v: f"{v:.3f}")
@@ -193,7 +193,7 @@ def plot_hysteresis(plt, runs, paper_fig=None, head=None, fits=True):
         proxy(ax, color="0.3", lw=2.5, alpha=0.55, label="thick: the run's phase-II fit")
         proxy(ax, color="0.3", ls=":", lw=2.2, label="dotted: the paper's slope, through it")
     equal_axes(ax, xs_all, ys_all)
-    ax.set(xlabel="desired X_s [mm]", ylabel="tool, simulated truth [mm]")
+    ax.set(xlabel="desired X_s [mm]", ylabel="measured: linear encoder, simulated [mm]")
     ax.grid(True, alpha=0.3)
     legend_outside(ax, below=not single)
     if single:
@@ -229,7 +229,7 @@ def plot_compliance(plt, runs, paper_fig=None, head=None, fits=True):
     if not single:
         proxy(ax, color="0.3", lw=2.5, alpha=0.55, label="thick: the run's least-squares fit")
     ax.set(xlabel="contact force (the encoder's push back) [N]",
-           ylabel="desired X_s − tool, simulated truth [mm]")
+           ylabel="desired X_s − measured (linear encoder, simulated) [mm]")
     ax.grid(True, alpha=0.3)
     legend_outside(ax, below=not single)
     if single:

@@ -68,25 +68,27 @@ hardware:
       velocity_gain_per_s: 2.0  # [1/s]
       delay_s: 0.375            # [s] read γ′, compute, write γ̇
     tendon:
-      # The same cable pair on every joint, calibrated so that the uncompensated run and the
-      # Table II-compensated run both hold; the stiffnesses, the encoder's spring and its preload
-      # are 16x (and the load-dependent play 1/16x) the first fit, which keeps every displacement
-      # and sets the loop stiffness to Fig. 7(e)'s (docs/plant.md gives both).
+      # The same cable pair on every joint, fitted with the encoder's spring to the dental
+      # figures together: Fig. 6(a), (c), (d) and 7(a)-(f), the loops' shapes included (each
+      # parameter's source and sensitivity: docs/plant.md, "Every parameter and its source").
       backlash_rad: [0.010, 0.010, 0.010, 0.010, 0.010, 0.010]  # with the loop's lag: Fig. 6(d)
       slope: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
-      stiffness_Nm_per_rad: [44.8, 44.8, 44.8, 44.8, 44.8, 44.8]
-      load_play_rad_per_Nm: [0.075, 0.075, 0.075, 0.075, 0.075, 0.075]  # widens with |tau|
-      narrow_play_share: [0.3, 0.3, 0.3, 0.3, 0.3, 0.3]      # stiffness behind the narrow play
-      deadband_rad: [0.004, 0.004, 0.004, 0.004, 0.004, 0.004]
+      stiffness_Nm_per_rad: [99.0, 99.0, 99.0, 99.0, 99.0, 99.0]
+      load_play_rad_per_Nm: [0.129, 0.129, 0.129, 0.129, 0.129, 0.129]  # widens with |tau|
+      narrow_play_share: [0.415, 0.415, 0.415, 0.415, 0.415, 0.415]  # behind the narrow play
+      # Slack where neither tendon is taut: phase I's "insufficient pretension" (Sec. V-B).
+      deadband_rad: [0.037, 0.037, 0.037, 0.037, 0.037, 0.037]
       friction_coefficient: [0.1, 0.1, 0.1, 0.1, 0.1, 0.1]
       reference_bend_angle_rad: [3.14159, 3.14159, 3.14159, 3.14159, 3.14159, 3.14159]
       friction_backlash_share: [0.8, 0.8, 0.8, 0.8, 0.8, 0.8]
       bend_angle_rad: [3.14159, 3.14159, 3.14159, 3.14159, 3.14159, 3.14159]
     environment:
-      kind: linear_encoder      # KTR2-15mm: spring-return plunger, always touching
+      # KTR2-15mm: a spring-return plunger, which follows the tool back until its spring is
+      # relaxed (preload / stiffness = 4 mm out from the contact zero) and stops there.
+      kind: linear_encoder
       axis: [0.0, 0.0, -1.0]
-      stiffness_N_per_m: 1600.0  # the plunger's spring and its mount, from Fig. 7(e)'s slopes
-      preload_N: 24.0            # 8 N spring preload + 10 mm pressed in at contact: stays touching
+      stiffness_N_per_m: 900.0  # the plunger's spring and its mount
+      preload_N: 3.6            # the spring's force at the contact zero
     ft_sensor:
       seed: 1
       latency_s: 0.005          # a Net F/T's UDP stream drained to the newest record: a few ms

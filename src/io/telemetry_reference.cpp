@@ -73,6 +73,9 @@ const std::vector<TelemetryColumnGroup>& telemetry_column_groups() {
       {"q_true_1", 6, "rad", "simulated plant's ground truth: joints (`nan` on hardware)"},
       {"tool_true_x", 3, "m",
        "simulated plant's ground truth: tool position in `base_link` (`nan` on hardware)"},
+      {"plunger_true_x", 3, "m",
+       "simulated plant's linear encoder: what it reads, the tool while its plunger touches it "
+       "and the plunger's end once the tool has retracted past it (`nan` on hardware)"},
       {"tool_target_x", 3, "m", "target tool position X_s in `base_link`"},
       {"env_fx", 3, "N", "simulated plant's ground truth: environment force (`nan` on hardware)"},
       {"master_x", 3, "m", "master sample X_m: position"},

@@ -76,32 +76,31 @@ TEST(ConfigDefaults, SectionsWithTheirOwnStructTakeTheDomainDefaults) {
   EXPECT_EQ(c.hardware.plant.tracking.motion_threshold_m, kDefaultMotionThreshold_m);
 }
 
-// The defaults are the calibrated cable pair: the shipped paper experiment, which spells every
-// tendon key out, uses exactly them at its force scale (the stiffness 16x, the load-dependent
-// play 1/16x: the same displacements, the loop stiffness of Fig. 7(e)).
-TEST(ConfigDefaults, TendonDefaultsAreThePaperExperimentsCalibration) {
-  constexpr double kExperimentForceScale = 16.0;
+// The defaults are the first calibration (position mode, the uncompensated run alone); the
+// dental experiments spell every tendon key out with the joint re-fit (docs/plant.md). What they
+// share with the defaults are the assumed keys, which no figure was fitted to; the fitted ones
+// are the same on every joint (one cable pair).
+TEST(ConfigDefaults, TheExperimentsDifferFromTheTendonDefaultsOnlyInTheFittedKeys) {
   // append: GCC 12's false -Warray-bounds on `std::string(DIR) + "..."` (TELEOP_TEST_PCH).
   std::string experiment = TELEOP_SOURCE_DIR;
   experiment.append("/config/experiments/tracking-5mm.yaml");
   const LoadedConfig shipped = load_config(experiment);
-  const hw::sim::TendonSheathParams calibrated;
+  const hw::sim::TendonSheathParams defaults;
+  EXPECT_EQ(shipped.config.hardware.plant.motor_loop.mode, hw::sim::ServoLoop::kVelocity);
+  const hw::sim::TendonSheathParams& first = shipped.config.hardware.plant.tendons[0];
   for (const hw::sim::TendonSheathParams& t : shipped.config.hardware.plant.tendons) {
-    // The default's play is position mode's calibration; the experiments' motors run Fig. 3's
-    // velocity loop, whose lag adds to the dead input, so their play is smaller (docs/plant.md).
-    EXPECT_EQ(shipped.config.hardware.plant.motor_loop.mode, hw::sim::ServoLoop::kVelocity);
-    EXPECT_LT(t.backlash_rad, calibrated.backlash_rad);
-    EXPECT_EQ(t.slope, calibrated.slope);
-    EXPECT_DOUBLE_EQ(t.stiffness_Nm_per_rad,
-                     kExperimentForceScale * calibrated.stiffness_Nm_per_rad);
-    EXPECT_DOUBLE_EQ(t.load_play_rad_per_Nm,
-                     calibrated.load_play_rad_per_Nm / kExperimentForceScale);
-    EXPECT_EQ(t.narrow_play_share, calibrated.narrow_play_share);
-    EXPECT_EQ(t.deadband_rad, calibrated.deadband_rad);
-    EXPECT_EQ(t.friction_coefficient, calibrated.friction_coefficient);
-    EXPECT_EQ(t.reference_bend_angle_rad, calibrated.reference_bend_angle_rad);
-    EXPECT_EQ(t.friction_backlash_share, calibrated.friction_backlash_share);
+    EXPECT_EQ(t.slope, defaults.slope);
+    EXPECT_EQ(t.friction_coefficient, defaults.friction_coefficient);
+    EXPECT_EQ(t.reference_bend_angle_rad, defaults.reference_bend_angle_rad);
+    EXPECT_EQ(t.friction_backlash_share, defaults.friction_backlash_share);
+    EXPECT_EQ(t.stiction_Nm, defaults.stiction_Nm);
+    EXPECT_EQ(t.backlash_rad, first.backlash_rad);
+    EXPECT_EQ(t.stiffness_Nm_per_rad, first.stiffness_Nm_per_rad);
+    EXPECT_EQ(t.load_play_rad_per_Nm, first.load_play_rad_per_Nm);
+    EXPECT_EQ(t.narrow_play_share, first.narrow_play_share);
+    EXPECT_EQ(t.deadband_rad, first.deadband_rad);
   }
+  EXPECT_NE(first.deadband_rad, defaults.deadband_rad) << "the re-fit's slack (phase I)";
 }
 
 // A key added, renamed or given another default or range fails here until the table in

@@ -60,6 +60,29 @@ TEST(Phase2LinearFit, ASyntheticLoopGivesBackItsDeadZoneAndSlope) {
 }
 
 // No dead zone at all: the segment is the whole rising half, and the slope is exact.
+// The paper's phase V: the measured holds from the bottom past the zero crossing ("the input
+// signal changes its sign while the end-effector holds still"), more than half the rising stroke.
+// The flat bins must not make the reference slope flat: the search stops at the zero, so the
+// segment starts there and the fit takes in the flat stretch beyond it (a lower slope, never NaN).
+TEST(Phase2LinearFit, ADeadZoneLongerThanHalfTheStrokeStillGivesASlope) {
+  std::mt19937_64 rng(20261223);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 30; ++trial) {
+    const double amplitude = 2e-3 + 8e-3 * unit(rng);
+    const double d0 = amplitude * 0.4 * unit(rng);  // the dead zone ends in 0 … 0.4A
+    const double slope = 0.2 + 2.0 * unit(rng);
+    Phase2LinearFit fit(amplitude);
+    feed_loop(fit, amplitude, d0, slope, 1e-7, rng);
+    const Phase2LinearSegment s = fit.compute();
+    ASSERT_TRUE(std::isfinite(s.slope)) << trial;
+    EXPECT_NEAR(s.start_m, 0.0, 1.01 * bin_width(amplitude)) << trial;  // the zero's bin
+    // The least-squares line through flat-then-rising data is shallower than the rising part,
+    // and at d0 ≤ 0.4A keeps more than half of it.
+    EXPECT_LT(s.slope, slope) << trial;
+    EXPECT_GT(s.slope, 0.5 * slope) << trial;
+  }
+}
+
 TEST(Phase2LinearFit, ALineWithoutDeadZoneIsFitWhole) {
   std::mt19937_64 rng(7);
   Phase2LinearFit fit(5e-3);

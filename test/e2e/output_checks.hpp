@@ -16,7 +16,7 @@
 
 namespace teleop::e2e {
 
-inline constexpr std::size_t kTelemetryColumns = 120;
+inline constexpr std::size_t kTelemetryColumns = 123;
 
 /// Rows of the log at path (header excluded); a failed expectation for a half row, a row with
 /// the wrong number of fields or a tick out of order.

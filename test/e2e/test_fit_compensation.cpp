@@ -133,16 +133,35 @@ TEST(FitCompensation, RecoversKnownQuadrantGainsFromASyntheticLog) {
   }
 }
 
+// The plant before the shapes' re-fit (issue 20): its uncompensated loop straddles the contact
+// zero, which Eq. 8's fit through the zero needs. The re-fitted plant's slack lets the encoder's
+// spring push the tool back past the start once it moves, so its uncompensated loop lies below
+// the zero and the fit refuses it ("the arm moved against the command", docs/plant.md); these
+// tests are of the tool, so they keep the plant it was written against.
+std::vector<std::string> straddling_plant(std::vector<std::string> args) {
+  for (const char* set :
+       {"hardware.plant.tendon.stiffness_Nm_per_rad=[44.8,44.8,44.8,44.8,44.8,44.8]",
+        "hardware.plant.tendon.load_play_rad_per_Nm=[0.075,0.075,0.075,0.075,0.075,0.075]",
+        "hardware.plant.tendon.narrow_play_share=[0.3,0.3,0.3,0.3,0.3,0.3]",
+        "hardware.plant.tendon.deadband_rad=[0.004,0.004,0.004,0.004,0.004,0.004]",
+        "hardware.plant.environment.stiffness_N_per_m=1600",
+        "hardware.plant.environment.preload_N=24"}) {
+    args.emplace_back("--set");
+    args.emplace_back(set);
+  }
+  return args;
+}
+
 TEST(FitCompensation, FitsThePlantsUncompensatedRunInTableIIsOrder) {
   const std::string dir = make_temp_dir();
   const std::string log = dir + "/run.csv";
   // The plant's quadrants with the servo's own loop: the experiment's velocity loop of Fig. 3
   // lags the motors by about 0.5 s, which moves loss between the quadrants of Eq. 8 (the fit
   // then gives k3 4.92 < k2 5.73; docs/plant.md).
-  const RunResult run = run_teleopd(
+  const RunResult run = run_teleopd(straddling_plant(
       {"--config", std::string(TELEOP_SOURCE_DIR) + "/config/experiments/tracking-5mm.yaml",
        "--fast", "--duration", "38", "--log", log, "--set",
-       "hardware.plant.motor_loop.mode=position"});
+       "hardware.plant.motor_loop.mode=position"}));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const ToolRun full = run_tool(log);
   const ToolRun damped = run_tool(log + " --damping 0.1");
@@ -200,10 +219,10 @@ TEST(FitCompensation, ReadsACompensatedRunsKAndItsBlockLoadsAsPrinted) {
 TEST(FitCompensation, TwoRunsGiveATwoRowTableThatLoads) {
   const std::string dir = make_temp_dir();
   for (const char* amplitude : {"0.006", "0.005"}) {
-    const RunResult run = run_teleopd(
+    const RunResult run = run_teleopd(straddling_plant(
         {"--config", std::string(TELEOP_SOURCE_DIR) + "/config/experiments/tracking-5mm.yaml",
          "--fast", "--duration", "38", "--set", std::string("reference.amplitude_m=") + amplitude,
-         "--log", dir + "/plain-" + amplitude + ".csv"});
+         "--log", dir + "/plain-" + amplitude + ".csv"}));
     ASSERT_EQ(run.exit_code, 0) << run.err;
   }
   const ToolRun fit = run_tool(dir + "/plain-0.006.csv " + dir + "/plain-0.005.csv");

@@ -80,7 +80,8 @@ TEST(TelemetryColumns, HeaderIsThePinnedColumnList) {
       "q_measured_1,q_measured_2,q_measured_3,q_measured_4,q_measured_5,q_measured_6,"
       "fx,fy,fz,tx,ty,tz,"
       "q_true_1,q_true_2,q_true_3,q_true_4,q_true_5,q_true_6,"
-      "tool_true_x,tool_true_y,tool_true_z,tool_target_x,tool_target_y,tool_target_z,"
+      "tool_true_x,tool_true_y,tool_true_z,plunger_true_x,plunger_true_y,plunger_true_z,"
+      "tool_target_x,tool_target_y,tool_target_z,"
       "env_fx,env_fy,env_fz,"
       "master_x,master_y,master_z,master_rx,master_ry,master_rz,comp_x,comp_y,comp_z,"
       "imp_x,imp_y,imp_z,imp_rx,imp_ry,imp_rz,actuated_x,actuated_y,actuated_z,"
@@ -95,7 +96,7 @@ TEST(TelemetryColumns, HeaderIsThePinnedColumnList) {
       "chi_1,chi_2,chi_3,chi_4,chi_5,chi_6,d_hat_1,d_hat_2,d_hat_3,d_hat_4,d_hat_5,d_hat_6,"
       "adaptive_active,reduced_speed,compute_us";
   EXPECT_EQ(telemetry_csv_header(), expected);
-  EXPECT_EQ(telemetry_column_count(), 120U);
+  EXPECT_EQ(telemetry_column_count(), 123U);
 }
 
 TEST(TelemetryColumns, RowTooSmallForBufferIsRefused) {

@@ -115,10 +115,11 @@ struct TrackingSample {
     cmd.profile_velocity_rad_s.setZero();  // the motors' highest: the hysteresis measure
     rig.motors().write(cmd);
     rig.step(kDt);
-    stats.add(t, d, rig.truth().base_p_tool_m, true);
+    // Scored on the encoder's reading, as the daemon's summary is.
+    stats.add(t, d, rig.truth().base_p_plunger_m, true);
     if (trace != nullptr) trace->push_back({t, d, target.translation(), rig.truth().base_p_tool_m});
     if (t >= period_s) {
-      const double m = n.dot(rig.truth().base_p_tool_m - p_rest);
+      const double m = n.dot(rig.truth().base_p_plunger_m - p_rest);
       result.stroke_min_m = std::min(result.stroke_min_m, m);
       result.stroke_max_m = std::max(result.stroke_max_m, m);
       if (d >= 0.0 && d > d_last) {

@@ -46,6 +46,7 @@ void visit_telemetry_columns(const TelemetrySample& s, Visitor&& visit) {
   for (int i = 0; i < 6; ++i) visit(Prefixed{kWrench[i], nullptr}, s.sensor_wrench[i]);
   joints("q_true_", s.q_true_rad);
   xyz("tool_true_", s.base_p_tool_true_m);
+  xyz("plunger_true_", s.base_p_plunger_true_m);
   xyz("tool_target_", s.base_p_tool_target_m);
   xyz("env_f", s.environment_force_N);
   xyz("master_", s.master_p_m);

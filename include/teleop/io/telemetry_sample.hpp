@@ -36,6 +36,10 @@ struct TelemetrySample {
   Eigen::Vector3d compensation_m{Eigen::Vector3d::Zero()};          ///< X_c [m]
   Vector6d impedance{Vector6d::Zero()};                             ///< X_f [m × 3, rad × 3]
   Eigen::Vector3d base_p_tool_actuated_m{Eigen::Vector3d::Zero()};  ///< X_a position [m]
+  // Ground truth, here because it fills the hole before tool_wrench's 16-byte alignment (the
+  // log's column order is telemetry_columns.hpp's, beside tool_true).
+  /// What the simulated linear encoder reads: the tool while its plunger touches it [m].
+  Eigen::Vector3d base_p_plunger_true_m{Eigen::Vector3d::Constant(kNotMeasured)};
   Vector6d tool_wrench{Vector6d::Zero()};  ///< filtered wrench at tool0, in tool0 [N, N·m]
   std::array<std::uint8_t, 3> compensation_case{};  ///< Eq. 8's k per axis (1 … 4)
   std::uint8_t boosting{0};                         ///< bit j: motor j on the reversal boost

@@ -87,8 +87,10 @@ void visit_tendon(ConfigVisitor& v, PlantConfig& c) {
 }
 
 void visit_environment(ConfigVisitor& v, hw::sim::EnvironmentParams& c) {
-  choice(v, "kind", c.kind, kEnvironmentNames,
-         {.doc = "free_space, linear_encoder (always touching) or stiff_plate (when pressed)"});
+  choice(
+      v, "kind", c.kind, kEnvironmentNames,
+      {.doc = "free_space, linear_encoder (its plunger follows the tool back to preload/stiffness "
+              "out, then stops) or stiff_plate (when pressed)"});
   numbers(v, "axis", c.base_axis,
           {.doc = "push direction in base_link (normalised)", .normalise = true});
   v.number("stiffness_N_per_m", c.stiffness_N_per_m,

@@ -4,6 +4,7 @@
 
 #include <teleop/app/report/boost_section.hpp>
 #include <teleop/app/report/compliance_statistics.hpp>
+#include <teleop/app/report/contact_section.hpp>
 #include <teleop/app/report/experiment_scoring.hpp>
 #include <teleop/app/report/joint_tracking_statistics.hpp>
 #include <teleop/app/report/tracking_section.hpp>
@@ -62,13 +63,24 @@ RunScoring experiment_scoring(const Config& c, std::uint8_t following_state) {
     boost = std::make_shared<BoostCount>();
     scoring.sections.emplace_back([boost] { return boost_section(*boost); });
   }
-  scoring.observer = [tracking, compliance, boost,
+  // A run against the linear encoder says whether the tool ever left its plunger.
+  std::shared_ptr<EncoderContact> contact;
+  if (c.hardware.plant.environment.kind == hw::sim::EnvironmentKind::kLinearEncoder) {
+    contact = std::make_shared<EncoderContact>(c.hardware.plant.environment.base_axis);
+    scoring.sections.emplace_back([contact] { return contact_section(*contact); });
+  }
+  scoring.observer = [tracking, compliance, boost, contact,
                       following_state](const io::TelemetrySample& sample) {
     const bool following = sample.state == following_state;
-    tracking->add(sample.time_s, sample.reference_m, sample.base_p_tool_true_m, following);
+    if (contact) {
+      contact->add(sample.time_s, sample.base_p_tool_true_m, sample.base_p_plunger_true_m,
+                   following);
+    }
+    // The paper's "measured" is the linear encoder's reading, not the tool itself.
+    tracking->add(sample.time_s, sample.reference_m, sample.base_p_plunger_true_m, following);
     if (boost) boost->add(sample.boosting, following);
     if (compliance && following) {
-      compliance->add(sample.time_s, sample.reference_m, sample.base_p_tool_true_m,
+      compliance->add(sample.time_s, sample.reference_m, sample.base_p_plunger_true_m,
                       sample.environment_force_N);
     }
   };

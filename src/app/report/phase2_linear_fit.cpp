@@ -43,8 +43,13 @@ Phase2LinearSegment Phase2LinearFit::compute() const noexcept {
     const double dx = mean_x(b) - mean_x(a);
     local[i] = dx > 0.0 ? (mean_y(b) - mean_y(a)) / dx : 0.0;
   }
-  std::array<double, kPhase2Bins> sorted = local;
-  const std::size_t slopes = count - 1;
+  // The scale a flat slope is measured against: the upper half's, where phase II runs.
+  std::array<double, kPhase2Bins> sorted{};
+  std::size_t slopes = 0;
+  for (std::size_t i = 0; i + 1 < count; ++i) {
+    if (mean_x(used[i]) >= 0.0) sorted[slopes++] = local[i];
+  }
+  if (slopes == 0) return s;
   std::sort(sorted.begin(), sorted.begin() + static_cast<long>(slopes));
   const double median =
       slopes % 2 == 1 ? sorted[slopes / 2] : 0.5 * (sorted[slopes / 2 - 1] + sorted[slopes / 2]);

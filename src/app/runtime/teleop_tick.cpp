@@ -430,6 +430,7 @@ void TeleopTick::fill_sample(std::uint64_t tick, double time_s) noexcept {
   if (hardware_.plant_truth != nullptr) {
     sample_.q_true_rad = hardware_.plant_truth->q_rad;
     sample_.base_p_tool_true_m = hardware_.plant_truth->base_p_tool_m;
+    sample_.base_p_plunger_true_m = hardware_.plant_truth->base_p_plunger_m;
     sample_.environment_force_N = hardware_.plant_truth->environment_force_N;
   }
 }

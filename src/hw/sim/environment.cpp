@@ -33,6 +33,13 @@ double Environment::affine_force_N(double penetration_m) const noexcept {
   return 0.0;
 }
 
+double Environment::reading_m(double penetration_m) const noexcept {
+  const bool has_end =
+      params_.kind == EnvironmentKind::kLinearEncoder && params_.stiffness_N_per_m > 0.0;
+  if (!has_end) return penetration_m;
+  return std::max(penetration_m, -params_.preload_N / params_.stiffness_N_per_m);
+}
+
 double Environment::force_magnitude_N(double penetration_m) const noexcept {
   return std::max(0.0, affine_force_N(penetration_m));
 }

@@ -73,8 +73,8 @@ class SimulatedRig::Encoder final : public OutputEncoder {
     }
     if (params_.joints) reading.joint_position_rad = joint_rad_;
     if (params_.linear) {
-      // Zeroed where the tool rested at start: the paper's first contact.
-      const double x = plant_.environment().axis().dot(t.base_p_tool_m - t.base_p_tool_rest_m);
+      // The plunger's reading, zeroed where the tool rested at start: the paper's first contact.
+      const double x = plant_.environment().axis().dot(t.base_p_plunger_m - t.base_p_tool_rest_m);
       reading.linear_position_m = round_to(x, params_.linear_resolution_m);
     }
     reading.fresh = fresh;

@@ -128,6 +128,8 @@ void TendonSheathPlant::update_outputs() noexcept {
   truth_.penetration_m = env_.penetration_m(truth_.base_p_tool_m);
   const double f = env_.force_magnitude_N(truth_.penetration_m);
   truth_.environment_force_N = -f * n;
+  truth_.base_p_plunger_m =
+      truth_.base_p_tool_m + (env_.reading_m(truth_.penetration_m) - truth_.penetration_m) * n;
   axis_lever_ = jacobian.topRows<3>().transpose() * n;
   truth_.joint_load_Nm = -f * axis_lever_;
 

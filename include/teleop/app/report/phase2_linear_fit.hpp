@@ -10,12 +10,14 @@
 //   2. the rising curve is the bins' means (mean desired, mean measured), and its local slopes
 //      are those between consecutive non-empty bins;
 //   3. the dead zone ends after the last local slope in the lower half (both bins' desired
-//      ≤ 0) that is below kDeadZoneSlopeShare × the median local slope (the dead zone is flat
-//      next to the rest of the stroke); if none is, it ends at the bottom;
+//      ≤ 0) that is below kDeadZoneSlopeShare × the median local slope of the upper half (both
+//      bins' desired ≥ 0, where phase II runs to the top: a dead zone that fills more than half
+//      the stroke, as the paper's phase V does, cannot make the median flat); if none is, it
+//      ends at the bottom;
 //   4. the slope is the least-squares slope of measured on desired over every rising sample
 //      in the bins from there to the top; start_m is that first bin's lower edge.
-// NaN when fewer than three bins hold samples or the median slope is not positive (a tool that
-// never moves has no linear segment).
+// NaN when fewer than three bins hold samples or the upper half's median slope is not positive
+// (a tool that never moves has no linear segment).
 
 #include <array>
 #include <cstddef>

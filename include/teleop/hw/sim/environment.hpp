@@ -3,7 +3,9 @@
 // The force on the tool is F = −f·n with f ≥ 0 a function of the penetration d = n·(p − p_contact):
 //   free space:       f = 0
 //   linear encoder:   f = max(0, preload + k·d)   the spring-loaded plunger follows the tool back
-//                                                  (always touching) until its spring is relaxed
+//                                                  until its spring is relaxed, at d = −preload/k,
+//                                                  and stops there: a tool retracted further has
+//                                                  left it, and the encoder reads its end
 //   stiff plate:      f = max(0, k·d)             contact only when pressed
 // p_contact is where the tool rests when the plant starts (the paper's zero at first contact),
 // offset by contact_offset_m along n.
@@ -14,7 +16,7 @@ namespace teleop::hw::sim {
 
 enum class EnvironmentKind {
   kFreeSpace,      ///< nothing to touch
-  kLinearEncoder,  ///< spring-loaded linear encoder (KTR2-15mm), always touching
+  kLinearEncoder,  ///< spring-loaded linear encoder (KTR2-15mm): touching to its plunger's end
   kStiffPlate,     ///< aluminium plate, one-sided contact
 };
 
@@ -40,6 +42,10 @@ class Environment {
   /// Force magnitude before the one-sided clamp (negative: out of contact) [N]; the plant's
   /// implicit step solves against this affine law.
   [[nodiscard]] double affine_force_N(double penetration_m) const noexcept;
+  /// What the encoder reads along n [m]: the linear encoder's plunger follows the tool to the
+  /// end of its travel (where its spring is relaxed, d = −preload/k) and holds there, so the
+  /// reading is max(d, −preload/k); for the other kinds, d itself.
+  [[nodiscard]] double reading_m(double penetration_m) const noexcept;
   /// Stiffness of the affine law [N/m] (0 in free space).
   [[nodiscard]] double stiffness_N_per_m() const noexcept;
 

@@ -27,9 +27,9 @@
 
 namespace teleop::hw::sim {
 
-/// The defaults are the dental arm's calibrated cable pair (calibrated against the dental
-/// paper's uncompensated tracking run; the README's plant section gives the argument), and the
-/// config's defaults are these.
+/// The defaults are the dental arm's first calibration (position mode, against the dental paper's
+/// uncompensated run alone), and the config's defaults are these; the dental experiments' configs
+/// carry the joint re-fit to all of its figures (docs/plant.md, "Every parameter and its source").
 struct TendonSheathParams {
   double backlash_rad{0.019};        ///< hysteresis width b at the reference bend angle [rad]
   double slope{1.0};                 ///< backlash slope c, output per input in a stroke [-]
