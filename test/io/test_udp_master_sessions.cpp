@@ -67,8 +67,13 @@ TEST(UdpMasterSessions, ATakeoverRetiresTheSessionBefore) {
   MasterDatagram old = of_session(7, 11, 0.0);
   old.stamp_s -= 1.0;
   sender.send(old);
-  const UdpMasterCounts c = wait_for_datagrams(master, 21);
-  EXPECT_EQ(c.old_session, 1U);
+  // Waited for by its verdict: CI's fresh clone once saw the 21st datagram counted with
+  // old_session still 0 (a stray datagram to the reused port is the one explanation that fits the
+  // other counts); a datagram judged anything else still fails here, after the wait.
+  const UdpMasterCounts c = wait_for_counts(
+      master, [](const UdpMasterCounts& n) { return n.old_session + n.other_session >= 1; });
+  EXPECT_EQ(c.old_session, 1U) << "other_session " << c.other_session << ", datagrams "
+                               << c.datagrams;
   EXPECT_EQ(c.sessions, 2U);
   EXPECT_EQ(newest(master).pose.translation().x(), 0.010);
 }

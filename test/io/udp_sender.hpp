@@ -68,6 +68,20 @@ inline UdpMasterCounts wait_for_datagrams(const UdpMaster& master, std::uint64_t
   return c;
 }
 
+/// The counts once done(counts) holds, or after kGiveUpAfter: for a test that waits for one
+/// verdict, which a datagram count cannot promise (a stray datagram from another test's sender to
+/// a reused ephemeral port counts too, as malformed).
+template <class Done>
+UdpMasterCounts wait_for_counts(const UdpMaster& master, Done&& done) {
+  const auto give_up = std::chrono::steady_clock::now() + kGiveUpAfter;
+  UdpMasterCounts c = master.counts();
+  while (!done(c) && std::chrono::steady_clock::now() < give_up) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    c = master.counts();
+  }
+  return c;
+}
+
 inline UdpMasterParams loopback_any_port() {
   UdpMasterParams p;
   p.port = 0;
