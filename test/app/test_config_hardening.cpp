@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -108,6 +109,23 @@ TEST_F(ConfigHardening, AxesNormaliseWithoutOverflow) {
   }
   EXPECT_THAT(error_of(std::string(kValid) + "reference:\n  axis: [0, -0.0, 0]\n"),
               HasSubstr("must not be the zero vector"));
+}
+
+// Found by fuzz_config_loader (CI's fresh clone): reference.axis [70, 0, -1] normalised to a unit
+// vector whose next normalisation moved its last bit (…850144 → …850146), so the printed config
+// did not read back as itself. Seeded directions: the printed config reloads to the same text.
+TEST_F(ConfigHardening, ANormalisedAxisReadsBackAsItself) {
+  std::mt19937 rng(20261222);
+  std::uniform_real_distribution<double> component(-100.0, 100.0);
+  for (int n = 0; n < 300; ++n) {
+    char axis[160];
+    std::snprintf(axis, sizeof axis, "[%.17g, %.17g, %.17g]", n == 0 ? 70.0 : component(rng),
+                  n == 0 ? 0.0 : component(rng), n == 0 ? -1.0 : component(rng));
+    std::ofstream(path_) << kValid << "reference:\n  axis: " << axis << "\n";
+    const std::string printed = to_yaml(load_config(path_).config);
+    std::ofstream(path_) << printed;
+    ASSERT_EQ(to_yaml(load_config(path_).config), printed) << axis;
+  }
 }
 
 TEST_F(ConfigHardening, SyntaxErrorsQuoteAShortPrintableExcerpt) {

@@ -8,13 +8,16 @@
 
 #include <yaml-cpp/eventhandler.h>
 
-#include <teleop/model/regular_file.hpp>
-
 #include <teleop/app/config/text_format.hpp>
+#include <teleop/model/regular_file.hpp>
 
 namespace teleop::app::detail {
 
 namespace {
+
+// How far from 1 a squared norm may be and still be a unit vector: a normalised direction's
+// rounding (a few ulps per component) is well inside it.
+constexpr double kUnitTolerance = 16.0 * std::numeric_limits<double>::epsilon();
 
 // Levenshtein distance, for the "did you mean" hint on an unknown key.
 std::size_t edit_distance(const std::string& a, const std::string& b) {
@@ -514,6 +517,11 @@ void YamlConfigReader::read_numbers(std::string_view key, const YAML::Node& node
     double scale = 0.0;
     for (const double x : values) scale = std::max(scale, std::abs(x));
     if (!(scale > 0.0)) fail(k, node, "must not be the zero vector");
+    // A unit vector to rounding is kept as written: normalising one again can move its last bit,
+    // so a printed config would not read back as itself (the config fuzzer's round trip).
+    double unit2 = 0.0;
+    for (const double x : values) unit2 += x * x;
+    if (std::abs(unit2 - 1.0) <= kUnitTolerance) return;
     double norm2 = 0.0;
     for (const double x : values) norm2 += (x / scale) * (x / scale);
     const double norm = std::sqrt(norm2);
