@@ -21,6 +21,14 @@ class McapError(Exception):
     pass
 
 
+def measured_columns(header):
+    """The columns of a log's measured displacement (x, y, z in base_link): what the simulated
+    linear encoder reads (plunger_true_*, as the daemon scores it), or, in a log older than that
+    column, the tool's true position (tool_true_*). Shared by plot-run and fit-compensation."""
+    prefix = "plunger_true_" if "plunger_true_x" in header else "tool_true_"
+    return [prefix + c for c in "xyz"]
+
+
 def is_mcap(path):
     with open(path, "rb") as f:
         return f.read(8) == MAGIC

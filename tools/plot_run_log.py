@@ -255,11 +255,8 @@ class CartesianRun(Run):
     def __init__(self, path, cfg=None, summary=None, axis=None, name=None):
         super().__init__(path, cfg, summary, name)
         header, reader, f = rows_of(path)
-        # Measured is what the linear encoder reads, as the daemon scores it (logs older than
-        # the plunger's column have only the tool).
-        measured = "plunger_true_" if "plunger_true_x" in header else "tool_true_"
-        names = ["time_s", "state", "reference_m"] + [p + c for p in (measured, "actuated_",
-                                                                      "env_f") for c in "xyz"]
+        names = (["time_s", "state", "reference_m"] + mcap_log.measured_columns(header) +
+                 [p + c for p in ("actuated_", "env_f") for c in "xyz"])
         cols = columns(header, path, names)
         axis = axis or (self.summary.get("tracking") or {}).get("axis") or estimate_axis(path)
         n = math.sqrt(sum(c * c for c in axis)) or 1.0

@@ -13,6 +13,15 @@
 namespace teleop::app {
 namespace {
 
+// The section's JSON without its layout, for finding a key and its value.
+std::string compact(const std::string& json) {
+  std::string out;
+  for (const char ch : json) {
+    if (ch != ' ' && ch != '\n') out += ch;
+  }
+  return out;
+}
+
 TEST(EncoderContact, CountsTheStretchesTheToolSpendsPastThePlungersEnd) {
   const Eigen::Vector3d n(0.0, 0.0, -1.0);  // pressing is −z
   EncoderContact c(2.0 * n);                // any length: the axis is normalised
@@ -36,12 +45,9 @@ TEST(EncoderContact, CountsTheStretchesTheToolSpendsPastThePlungersEnd) {
   EXPECT_NEAR(c.furthest_past_m(), 0.003, 1e-12);
   const SummarySection s = contact_section(c);
   EXPECT_EQ(s.name, "encoder_contact");
-  std::string compact;
-  for (const char ch : s.json) {
-    if (ch != ' ' && ch != '\n') compact += ch;
-  }
-  EXPECT_NE(compact.find("\"off_samples\":5"), std::string::npos) << compact;
-  EXPECT_NE(compact.find("\"stretches\":3"), std::string::npos) << compact;
+  const std::string json = compact(s.json);
+  EXPECT_NE(json.find("\"off_samples\":5"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"stretches\":3"), std::string::npos) << json;
   EXPECT_NE(s.text.find("3 times"), std::string::npos) << s.text;
 }
 
@@ -55,11 +61,8 @@ TEST(EncoderContact, AToolThatNeverLeavesReportsNothingOff) {
   EXPECT_EQ(c.off_samples(), 0U);
   EXPECT_EQ(c.stretches(), 0U);
   EXPECT_EQ(c.longest_off_s(), 0.0);
-  std::string compact;
-  for (const char ch : contact_section(c).json) {
-    if (ch != ' ' && ch != '\n') compact += ch;
-  }
-  EXPECT_NE(compact.find("\"off_share\":0,"), std::string::npos) << compact;
+  const std::string json = compact(contact_section(c).json);
+  EXPECT_NE(json.find("\"off_share\":0,"), std::string::npos) << json;
 }
 
 }  // namespace
